@@ -34,7 +34,7 @@ def make(p, case: Path, dem_dir: Path | None = None, stl_edge: float | None = No
     """Mesh geometry ``p`` into ``case``.
 
     Writes ``<case>/constant/polyMesh`` and, in ``dem_dir`` (default ``<case>/dem/mesh``): the
-    gmsh file ``fluid.msh``, one ASCII STL per patch ``<patch>.stl``, ``walls.stl`` (all wall
+    gmsh file ``fluid.msh``, one ASCII STL per patch ``<patch>.stl``, ``allWalls.stl`` (all wall
     patches in one solid), optionally ``walls.data`` (fixed particles of diameter ``d_w`` behind
     ``wall_patches``) and ``geometry.json`` (parameters, gravity, patches, exact and measured
     volume and areas). ``stl_edge``: longest STL triangle edge (default 4 cells).
@@ -69,7 +69,8 @@ def make(p, case: Path, dem_dir: Path | None = None, stl_edge: float | None = No
         if q.type == "wall":
             walls.append(tri)
     if walls:
-        res.stl["walls"] = stl.write(dem / "walls.stl", "walls", np.concatenate(walls))
+        res.stl["allWalls"] = stl.write(dem / "allWalls.stl", "allWalls",
+                                     np.concatenate(walls))
     if wall_patches:
         d = d_w if d_w else 0.5 * p.d_p
         centres = wallparticles.place([f for f in faces if f.patch in wall_patches], d, wall_layers)
@@ -81,7 +82,8 @@ def make(p, case: Path, dem_dir: Path | None = None, stl_edge: float | None = No
         "parameters": dataclasses.asdict(p),
         "gravity": list(p.gravity()),
         "cell_size": prism.cell_size,
-        "particles_per_cell_at_0.55": p.particles_per_cell(),
+        "particles_per_cell_at_0.55": 0.55 * prism.volume() / sum(cells.values())
+        / (np.pi / 6.0 * p.d_p ** 3),
         "cells": cells,
         "patches": res.patches,
         "exact": {"volume": prism.volume(),

@@ -9,6 +9,7 @@ normals.
 from __future__ import annotations
 
 import math
+import warnings
 from pathlib import Path
 from typing import Iterable, Sequence
 
@@ -59,7 +60,9 @@ def read(path: Path) -> np.ndarray:
     """(n, 3, 3) triangles of an STL file (via meshio)."""
     import meshio
 
-    m = meshio.read(path, file_format="stl")
+    with warnings.catch_warnings():  # meshio's binary-size probe overflows on ASCII files
+        warnings.simplefilter("ignore", RuntimeWarning)
+        m = meshio.read(path, file_format="stl")
     return np.asarray(m.points, dtype=float)[m.cells_dict["triangle"]]
 
 
