@@ -1,0 +1,113 @@
+#include "couplingControl.H"
+
+const Foam::Enum<Foam::couplingControl::couplingMode>
+Foam::couplingControl::couplingModeNames
+({
+    { couplingMode::coupled, "coupled" },
+    { couplingMode::frozenParticles, "frozenParticles" },
+    { couplingMode::prescribedFluid, "prescribedFluid" },
+});
+
+const Foam::Enum<Foam::couplingControl::formulationType>
+Foam::couplingControl::formulationNames
+({
+    { formulationType::A, "A" },
+    { formulationType::B, "B" },
+});
+
+
+Foam::couplingControl::couplingControl(const Time& runTime)
+:
+    IOdictionary
+    (
+        IOobject
+        (
+            "couplingProperties",
+            runTime.constant(),
+            runTime,
+            IOobject::MUST_READ,
+            IOobject::NO_WRITE
+        )
+    ),
+    mode_(couplingModeNames.get("mode", *this)),
+    formulation_(formulationNames.get("formulation", *this)),
+    voidFractionFloor_(get<scalar>("voidFractionFloor")),
+    demTimeStep_(subDict("dem").get<scalar>("timeStep")),
+    demStepsPerCoupling_(subDict("dem").get<label>("stepsPerCoupling")),
+    cfdStepsPerCoupling_(1),
+    rhoFluid_(0),
+    nuFluid_(0),
+    ignoreOutsideParticles_(getOrDefault<bool>("ignoreOutsideParticles", false))
+{
+    if (voidFractionFloor_ <= 0 || voidFractionFloor_ >= 1)
+    {
+        FatalIOErrorInFunction(*this)
+            << "voidFractionFloor " << voidFractionFloor_
+            << " must lie in (0, 1)" << exit(FatalIOError);
+    }
+    if (demTimeStep_ <= 0)
+    {
+        FatalIOErrorInFunction(subDict("dem"))
+            << "timeStep " << demTimeStep_ << " must be positive"
+            << exit(FatalIOError);
+    }
+    if (demStepsPerCoupling_ < 1)
+    {
+        FatalIOErrorInFunction(subDict("dem"))
+            << "stepsPerCoupling " << demStepsPerCoupling_
+            << " must be at least 1" << exit(FatalIOError);
+    }
+
+    // The fluid properties come from transportProperties (one source)
+    IOdictionary transport
+    (
+        IOobject
+        (
+            "transportProperties",
+            runTime.constant(),
+            runTime,
+            IOobject::MUST_READ,
+            IOobject::NO_WRITE,
+            false
+        )
+    );
+    rhoFluid_ = dimensionedScalar("rho", dimDensity, transport).value();
+    nuFluid_ = dimensionedScalar("nu", dimViscosity, transport).value();
+    if (rhoFluid_ <= 0 || nuFluid_ <= 0)
+    {
+        FatalIOErrorInFunction(transport)
+            << "rho and nu must be positive (rho " << rhoFluid_
+            << ", nu " << nuFluid_ << ")" << exit(FatalIOError);
+    }
+
+    // The CFD time step must divide the coupling interval: a longer one
+    // would silently skip coupling, a non-integer ratio would drift.
+    const scalar dtCfd = runTime.deltaTValue();
+    const scalar ratio = couplingInterval()/dtCfd;
+    cfdStepsPerCoupling_ = label(ratio + 0.5);
+    if (cfdStepsPerCoupling_ < 1 || mag(ratio - cfdStepsPerCoupling_) > 1e-6*ratio)
+    {
+        FatalIOErrorInFunction(*this)
+            << "the coupling interval dem.timeStep*dem.stepsPerCoupling = "
+            << couplingInterval() << " s is not a whole multiple of the CFD"
+            << " time step deltaT = " << dtCfd << " s of system/controlDict"
+            << nl << "    (a CFD time step longer than the coupling interval"
+            << " is not allowed)" << exit(FatalIOError);
+    }
+
+    Info<< "Coupling: mode " << couplingModeNames[mode_]
+        << ", formulation " << formulationNames[formulation_]
+        << ", interval " << couplingInterval() << " s = "
+        << demStepsPerCoupling_ << " DEM steps of " << demTimeStep_
+        << " s = " << cfdStepsPerCoupling_ << " CFD steps"
+        << ", void-fraction floor " << voidFractionFloor_ << nl;
+}
+
+
+bool Foam::couplingControl::couplingStep(const Time& runTime) const
+{
+    // timeIndex counts from the start time; couple on the first step of
+    // every interval (index 1, 1+n, 1+2n, ...)
+    return ((runTime.timeIndex() - runTime.startTimeIndex() - 1)
+          % cfdStepsPerCoupling_) == 0;
+}

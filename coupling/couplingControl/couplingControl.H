@@ -1,0 +1,85 @@
+/*---------------------------------------------------------------------------*\
+    libcoupling: couplingControl
+
+    Reads constant/couplingProperties once (the one place it is read) and holds
+    the settings every other part of the coupling needs: the mode, the
+    formulation, the void-fraction floor, the coupling interval, the DEM time
+    step. Checks them on construction so that a bad dictionary is a clear
+    FatalIOError naming the file and the key.
+\*---------------------------------------------------------------------------*/
+
+#ifndef couplingControl_H
+#define couplingControl_H
+
+#include "IOdictionary.H"
+#include "Enum.H"
+#include "Time.H"
+
+namespace Foam
+{
+
+class couplingControl
+:
+    public IOdictionary
+{
+public:
+
+    //- How fluid and particles interact
+    enum class couplingMode
+    {
+        coupled,            //!< two-way: DEM advances, fluid solved
+        frozenParticles,    //!< particles fixed in place, fluid solved
+        prescribedFluid     //!< fluid field given, particles feel it (one-way)
+    };
+
+    //- Momentum-equation formulation (Zhou et al. 2010)
+    enum class formulationType
+    {
+        A,      //!< shared pressure: -eps grad(p) on the fluid, -V_p grad(p) on particles
+        B       //!< pressure in the fluid only: -grad(p), buoyancy on particles
+    };
+
+    static const Enum<couplingMode> couplingModeNames;
+    static const Enum<formulationType> formulationNames;
+
+private:
+
+    couplingMode mode_;
+    formulationType formulation_;
+    scalar voidFractionFloor_;
+    scalar demTimeStep_;
+    label demStepsPerCoupling_;
+    label cfdStepsPerCoupling_;
+    scalar rhoFluid_;
+    scalar nuFluid_;
+    bool ignoreOutsideParticles_;
+
+public:
+
+    //- Read constant/couplingProperties and transportProperties of the case
+    couplingControl(const Time& runTime);
+
+    couplingMode mode() const { return mode_; }
+    formulationType formulation() const { return formulation_; }
+    bool solveFluid() const { return mode_ != couplingMode::prescribedFluid; }
+    bool moveParticles() const { return mode_ != couplingMode::frozenParticles; }
+
+    scalar voidFractionFloor() const { return voidFractionFloor_; }
+    scalar demTimeStep() const { return demTimeStep_; }
+    label demStepsPerCoupling() const { return demStepsPerCoupling_; }
+    scalar couplingInterval() const { return demTimeStep_*demStepsPerCoupling_; }
+    label cfdStepsPerCoupling() const { return cfdStepsPerCoupling_; }
+    scalar rhoFluid() const { return rhoFluid_; }
+    scalar nuFluid() const { return nuFluid_; }
+    bool ignoreOutsideParticles() const { return ignoreOutsideParticles_; }
+
+    //- Is this CFD time step a coupling step?
+    bool couplingStep(const Time& runTime) const;
+
+    //- Sub-dictionary of the DEM engine
+    const dictionary& demDict() const { return subDict("dem"); }
+};
+
+} // End namespace Foam
+
+#endif

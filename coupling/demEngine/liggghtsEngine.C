@@ -1,0 +1,218 @@
+#include "liggghtsEngine.H"
+#include "library.h"
+#include <cstdlib>
+#include <fstream>
+#include <deque>
+
+namespace
+{
+    // LIGGGHTS reports an input error by MPI_Finalize + exit(1): the only
+    // trace is in its screen file. An exit handler prints that file's tail.
+    bool insideDem = false;
+    std::string screenFileName;
+
+    void reportDemExit()
+    {
+        if (!insideDem) return;
+        std::ifstream in(screenFileName);
+        std::deque<std::string> tail;
+        std::string line;
+        while (std::getline(in, line))
+        {
+            tail.push_back(line);
+            if (tail.size() > 15) tail.pop_front();
+        }
+        std::fprintf
+        (
+            stderr,
+            "\n--> FOAM FATAL ERROR: LIGGGHTS stopped the run. Last lines of %s:\n",
+            screenFileName.c_str()
+        );
+        for (const auto& l : tail) std::fprintf(stderr, "    %s\n", l.c_str());
+        std::fflush(stderr);
+    }
+}
+
+
+Foam::liggghtsEngine::liggghtsEngine
+(
+    const couplingControl& control,
+    const Time& runTime
+)
+:
+    lmp_(nullptr),
+    comm_(MPI_COMM_NULL),
+    inputFile_(control.demDict().get<fileName>("input")),
+    screenFile_(control.demDict().getOrDefault<fileName>("screen", "log.liggghts")),
+    firstRun_(true),
+    nLocal_(0),
+    x_(nullptr), v_(nullptr), radius_(nullptr), density_(nullptr),
+    tag_(nullptr), force_(nullptr)
+{
+    const fileName input = runTime.globalPath()/inputFile_;
+    if (!isFile(input))
+    {
+        FatalIOErrorInFunction(control.demDict())
+            << "input: LIGGGHTS input file " << input << " not found"
+            << exit(FatalIOError);
+    }
+
+    // A serial OpenFOAM run never initialises MPI: LIGGGHTS needs it
+    if (!Pstream::parRun())
+    {
+        UPstream::initNull();
+    }
+    MPI_Comm_dup(MPI_COMM_WORLD, &comm_);
+
+    screenFileName = screenFile_;
+    std::atexit(reportDemExit);
+
+    std::string a0("liggghts"), a1("-screen"), a2(screenFile_),
+        a3("-log"), a4(screenFile_ + ".full");
+    char* args[] = {&a0[0], &a1[0], &a2[0], &a3[0], &a4[0]};
+
+    insideDem = true;
+    lammps_open(5, args, comm_, &lmp_);
+    defineVariables(control, runTime);
+    Info<< "DEM: reading LIGGGHTS input " << inputFile_
+        << " (screen output in " << screenFile_ << ")" << endl;
+    lammps_file(lmp_, const_cast<char*>(input.c_str()));
+    insideDem = false;
+
+    // One source for the time step: the input must use ${dt_dem}
+    const double dt = *static_cast<double*>(lammps_extract_global(lmp_, const_cast<char*>("dt")));
+    if (mag(dt - control.demTimeStep()) > 1e-12*control.demTimeStep())
+    {
+        FatalIOErrorInFunction(control.demDict())
+            << "timeStep " << control.demTimeStep() << " differs from the"
+            << " LIGGGHTS time step " << dt << " set in " << inputFile_
+            << " (write 'timestep ${dt_dem}' there)" << exit(FatalIOError);
+    }
+
+    // LIGGGHTS needs one run before its coupling arrays exist
+    run(0);
+    if (!force_)
+    {
+        FatalIOErrorInFunction(control.demDict())
+            << "the LIGGGHTS input " << inputFile_ << " defines no"
+            << " 'fix ... couple/cfd/force' (per-atom array 'dragforce')"
+            << exit(FatalIOError);
+    }
+}
+
+
+Foam::liggghtsEngine::~liggghtsEngine()
+{
+    if (lmp_)
+    {
+        lammps_close(lmp_);
+        lmp_ = nullptr;
+    }
+    if (comm_ != MPI_COMM_NULL)
+    {
+        MPI_Comm_free(&comm_);
+    }
+}
+
+
+void Foam::liggghtsEngine::defineVariables
+(
+    const couplingControl& control,
+    const Time& runTime
+)
+{
+    auto define = [this](const word& name, const scalar value)
+    {
+        OStringStream os;
+        os.precision(17);
+        os << "variable " << name << " equal " << value;
+        command(os.str());
+    };
+
+    define("dt_dem", control.demTimeStep());
+    define("couple_every", control.demStepsPerCoupling());
+    define("rho_f", control.rhoFluid());
+    define("nu_f", control.nuFluid());
+
+    uniformDimensionedVectorField g
+    (
+        IOobject
+        (
+            "g",
+            runTime.constant(),
+            runTime,
+            IOobject::READ_IF_PRESENT,
+            IOobject::NO_WRITE,
+            false
+        ),
+        dimensionedVector(dimAcceleration, Zero)
+    );
+    const scalar gMag = mag(g.value());
+    const vector gDir = gMag > 0 ? g.value()/gMag : vector(0, 0, -1);
+    define("g_mag", gMag);
+    define("g_x", gDir.x());
+    define("g_y", gDir.y());
+    define("g_z", gDir.z());
+
+    // Scene parameters shared with the DEM input (particle size, density...)
+    const dictionary* varsPtr = control.demDict().findDict("variables");
+    if (varsPtr)
+    {
+        for (const entry& e : *varsPtr)
+        {
+            define(e.keyword(), varsPtr->get<scalar>(e.keyword()));
+        }
+    }
+}
+
+
+void Foam::liggghtsEngine::command(const std::string& cmd)
+{
+    insideDem = true;
+    lammps_command(lmp_, const_cast<char*>(cmd.c_str()));
+    insideDem = false;
+}
+
+
+void Foam::liggghtsEngine::run(const label nSteps)
+{
+    // The first run needs LIGGGHTS's set-up; later ones skip it (nothing
+    // is changed between runs but the force array)
+    OStringStream os;
+    os << "run " << nSteps;
+    if (!firstRun_) os << " pre no post no";
+    command(os.str());
+    firstRun_ = false;
+    fetch();
+}
+
+
+void Foam::liggghtsEngine::fetch()
+{
+    auto atom = [this](const char* name)
+    {
+        return lammps_extract_atom(lmp_, const_cast<char*>(name));
+    };
+    nLocal_ = *static_cast<int*>(lammps_extract_global(lmp_, const_cast<char*>("nlocal")));
+    x_ = static_cast<double**>(atom("x"));
+    v_ = static_cast<double**>(atom("v"));
+    radius_ = static_cast<double*>(atom("radius"));
+    density_ = static_cast<double*>(atom("density"));
+    tag_ = static_cast<int*>(atom("id"));
+    force_ = static_cast<double**>
+    (
+        lammps_extract_fix(lmp_, const_cast<char*>("dragforce"), 1, 2, 0, 0)
+    );
+}
+
+
+void Foam::liggghtsEngine::writeRestart(const fileName& file)
+{
+    command("write_restart " + file);
+}
+
+
+Foam::label Foam::liggghtsEngine::nGlobal() const
+{
+    return lammps_get_natoms(lmp_);
+}

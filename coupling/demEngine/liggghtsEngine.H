@@ -1,0 +1,79 @@
+/*---------------------------------------------------------------------------*\
+    libcoupling: liggghtsEngine
+
+    One LIGGGHTS instance in this process, opened through LIGGGHTS's library
+    interface (library.h) on a duplicate of the solver's MPI communicator.
+    It defines the LIGGGHTS variables that come from the case dictionaries
+    (time step, coupling interval, fluid properties, gravity, dem.variables)
+    before it reads the input, so that no parameter is typed twice, and gives
+    access to this rank's own atoms (the scalable owned-atoms path) and the
+    writable per-atom force array of fix couple/cfd/force.
+\*---------------------------------------------------------------------------*/
+
+#ifndef liggghtsEngine_H
+#define liggghtsEngine_H
+
+#include "fvCFD.H"
+#include "couplingControl.H"
+#include <mpi.h>
+#include <string>
+
+namespace Foam
+{
+
+class liggghtsEngine
+{
+    void* lmp_;
+    MPI_Comm comm_;
+    fileName inputFile_;
+    fileName screenFile_;
+    bool firstRun_;
+
+    // Owned-atom arrays, valid until the next run
+    int nLocal_;
+    double** x_;
+    double** v_;
+    double* radius_;
+    double* density_;
+    int* tag_;
+    double** force_;
+
+    void defineVariables(const couplingControl& control, const Time& runTime);
+
+public:
+
+    liggghtsEngine(const couplingControl& control, const Time& runTime);
+    ~liggghtsEngine();
+
+    liggghtsEngine(const liggghtsEngine&) = delete;
+    void operator=(const liggghtsEngine&) = delete;
+
+    //- Pass one command to LIGGGHTS
+    void command(const std::string& cmd);
+
+    //- Advance the DEM by nSteps steps (0: set-up only)
+    void run(label nSteps);
+
+    //- Re-extract the owned-atom pointers (atoms migrate and reorder)
+    void fetch();
+
+    //- Write a LIGGGHTS restart file
+    void writeRestart(const fileName& file);
+
+    int nLocal() const { return nLocal_; }
+    const double* x(int i) const { return x_[i]; }
+    const double* v(int i) const { return v_[i]; }
+    double radius(int i) const { return radius_[i]; }
+    double density(int i) const { return density_[i]; }
+    int tag(int i) const { return tag_[i]; }
+    double* force(int i) { return force_[i]; }
+
+    //- Total number of atoms in the DEM
+    label nGlobal() const;
+
+    const fileName& screenFile() const { return screenFile_; }
+};
+
+} // End namespace Foam
+
+#endif

@@ -1,0 +1,83 @@
+/*---------------------------------------------------------------------------*\
+    libcoupling: forceModel (run-time selectable: each entry of
+    couplingProperties 'forceModels' is a dictionary with 'type')
+
+    One fluid force on a particle. Drag laws return the implicit
+    coefficient beta (F = beta (Uf - v), exchanged semi-implicitly with the
+    fluid); other forces an explicit force, and whether its reaction belongs
+    in the fluid's momentum equation (it does not where the fluid equation
+    already carries it, as -eps grad(p) does for the pressure force in
+    formulation A).
+\*---------------------------------------------------------------------------*/
+
+#ifndef forceModel_H
+#define forceModel_H
+
+#include "dictionary.H"
+#include "runTimeSelectionTables.H"
+#include "couplingControl.H"
+#include "particleSample.H"
+
+namespace Foam
+{
+
+class forceModel
+{
+protected:
+
+    const word name_;
+    const couplingControl& control_;
+    const vector g_;
+
+public:
+
+    TypeName("forceModel");
+
+    declareRunTimeSelectionTable
+    (
+        autoPtr,
+        forceModel,
+        dictionary,
+        (
+            const word& name,
+            const dictionary& dict,
+            const couplingControl& control,
+            const vector& g
+        ),
+        (name, dict, control, g)
+    );
+
+    forceModel
+    (
+        const word& name,
+        const dictionary& dict,
+        const couplingControl& control,
+        const vector& g
+    )
+    :
+        name_(name),
+        control_(control),
+        g_(g)
+    {}
+
+    virtual ~forceModel() = default;
+
+    static autoPtr<forceModel> New
+    (
+        const word& name,
+        const dictionary& dict,
+        const couplingControl& control,
+        const vector& g
+    );
+
+    //- Add this force on one particle
+    virtual void add(const particleSample& s, particleForce& f) const = 0;
+
+    virtual word description() const = 0;
+
+    const word& name() const { return name_; }
+};
+
+} // End namespace Foam
+
+#endif

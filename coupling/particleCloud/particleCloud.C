@@ -1,0 +1,340 @@
+#include "particleCloud.H"
+#include "mathematicalConstants.H"
+#include "clockTime.H"
+
+Foam::particleCloud::particleCloud
+(
+    const fvMesh& mesh,
+    const couplingControl& control
+)
+:
+    mesh_(mesh),
+    control_(control),
+    g_(Zero),
+    engine_(control, mesh.time()),
+    locate_(locateModel::New(control, mesh)),
+    voidFraction_(voidFractionModel::New(control, mesh, locate_())),
+    forces_(),
+    exchange_(locate_->localBox()),
+    cellCache_(),
+    nOwnHeld_(0),
+    gathered_(false),
+    volumeError_(0),
+    momentumError_(Zero),
+    nFloored_(0),
+    nMisfits_(0),
+    timeLocate_(0), timeForces_(0), timeDem_(0)
+{
+    uniformDimensionedVectorField g
+    (
+        IOobject
+        (
+            "g", mesh.time().constant(), mesh,
+            IOobject::READ_IF_PRESENT, IOobject::NO_WRITE, false
+        ),
+        dimensionedVector(dimAcceleration, Zero)
+    );
+    g_ = g.value();
+
+    // A scene models only what it names: no entry, no force
+    const dictionary& fDict = control.subDict("forceModels");
+    for (const entry& e : fDict)
+    {
+        if (!e.isDict())
+        {
+            FatalIOErrorInFunction(fDict)
+                << "forceModels: entry " << e.keyword()
+                << " must be a dictionary with a 'type'" << exit(FatalIOError);
+        }
+        forces_.append(forceModel::New(e.keyword(), e.dict(), control, g_));
+    }
+    if (forces_.empty())
+    {
+        Info<< "Coupling: no force models: the fluid exerts no force" << nl;
+    }
+}
+
+
+void Foam::particleCloud::gather(volScalarField& eps)
+{
+    clockTime clock;
+    const int n = engine_.nLocal();
+
+    pointField x(n);
+    vectorField v(n);
+    scalarField d(n), rho(n);
+    for (int i = 0; i < n; ++i)
+    {
+        x[i] = point(engine_.x(i)[0], engine_.x(i)[1], engine_.x(i)[2]);
+        v[i] = vector(engine_.v(i)[0], engine_.v(i)[1], engine_.v(i)[2]);
+        d[i] = 2*engine_.radius(i);
+        rho[i] = engine_.density(i);
+        if (!(d[i] > 0) || !(rho[i] > 0))
+        {
+            FatalErrorInFunction
+                << "DEM particle id " << engine_.tag(i) << " has diameter "
+                << d[i] << " and density " << rho[i] << ": both must be"
+                << " positive (check the LIGGGHTS input "
+                << control_.demDict().get<fileName>("input") << ")"
+                << exit(FatalError);
+        }
+    }
+
+    // Locate: previous cell first, search when lost
+    held_ = particleExchange::particleData();
+    heldOwnIndex_.clear();
+    DynamicList<label> misfits;
+    Map<label> newCache(2*n + 1);
+    for (int i = 0; i < n; ++i)
+    {
+        const label tag = engine_.tag(i);
+        const label c = locate_->locate(x[i], cellCache_.lookup(tag, -1));
+        if (c >= 0)
+        {
+            held_.x.append(x[i]);
+            held_.v.append(v[i]);
+            held_.d.append(d[i]);
+            held_.rho.append(rho[i]);
+            held_.cell.append(c);
+            heldOwnIndex_.append(i);
+            newCache.insert(tag, c);
+        }
+        else
+        {
+            misfits.append(i);
+        }
+    }
+    cellCache_.transfer(newCache);
+    nOwnHeld_ = heldOwnIndex_.size();
+    nMisfits_ = returnReduce(misfits.size(), sumOp<label>());
+
+    const labelList found =
+        exchange_.route(misfits, x, v, d, rho, locate_(), held_);
+
+    forAll(misfits, k)
+    {
+        if (found[k] == 0 && !control_.ignoreOutsideParticles())
+        {
+            const label i = misfits[k];
+            FatalErrorInFunction
+                << "DEM particle id " << engine_.tag(i) << " at " << x[i]
+                << " lies outside the fluid mesh (set ignoreOutsideParticles"
+                << " true in constant/couplingProperties to skip such"
+                << " particles, or remove them in the DEM)" << exit(FatalError);
+        }
+    }
+
+    // Kernels and void fraction
+    kernel_.clear();
+    forAll(held_.x, i)
+    {
+        voidFraction_->addParticle
+        (
+            held_.x[i], 0.5*held_.d[i], held_.cell[i], kernel_
+        );
+    }
+    computeVoidFraction(eps);
+    gathered_ = true;
+    timeLocate_ = clock.elapsedTime();
+}
+
+
+void Foam::particleCloud::computeVoidFraction(volScalarField& eps)
+{
+    const scalarField& V = mesh_.V();
+    scalarField solid(mesh_.nCells(), 0);
+    scalar sumVp = 0;
+    forAll(held_.x, i)
+    {
+        const scalar Vp =
+            constant::mathematical::pi/6*Foam::pow3(held_.d[i]);
+        sumVp += Vp;
+        for (label k = kernel_.begin(i); k < kernel_.end(i); ++k)
+        {
+            solid[kernel_.cell(k)] += kernel_.weight(k)*Vp;
+        }
+    }
+
+    scalarField& e = eps.primitiveFieldRef();
+    scalar sumSolid = 0;
+    label nFloored = 0;
+    forAll(e, c)
+    {
+        e[c] = 1 - solid[c]/V[c];
+        sumSolid += (1 - e[c])*V[c];
+        if (e[c] < control_.voidFractionFloor())
+        {
+            e[c] = control_.voidFractionFloor();
+            ++nFloored;
+        }
+    }
+    eps.correctBoundaryConditions();
+
+    reduce(sumVp, sumOp<scalar>());
+    reduce(sumSolid, sumOp<scalar>());
+    nFloored_ = returnReduce(nFloored, sumOp<label>());
+    volumeError_ = sumVp > 0 ? mag(sumVp - sumSolid)/sumVp : 0;
+}
+
+
+void Foam::particleCloud::computeForces
+(
+    const volScalarField& eps,
+    const volVectorField& U,
+    const volScalarField& p,
+    volScalarField& Ksl,
+    volVectorField& KslUs,
+    volVectorField& fExplicit
+)
+{
+    clockTime clock;
+    const scalarField& V = mesh_.V();
+    const scalar rhoF = control_.rhoFluid();
+    const bool divideByEps =
+        control_.formulation() == couplingControl::formulationType::B;
+
+    const volVectorField gradP(fvc::grad(p));
+    scalarField& K = Ksl.primitiveFieldRef();
+    vectorField& KU = KslUs.primitiveFieldRef();
+    vectorField& fE = fExplicit.primitiveFieldRef();
+    K = 0;
+    KU = Zero;
+    fE = Zero;
+
+    heldForce_.setSize(held_.x.size());
+    vector sumParticle(Zero);
+    forAll(held_.x, i)
+    {
+        // Sample the fluid with the particle's own kernel (adjoint of the
+        // deposition below: what the particle gains the fluid loses)
+        particleSample s;
+        s.v = held_.v[i];
+        s.d = held_.d[i];
+        s.rho = held_.rho[i];
+        s.V = constant::mathematical::pi/6*Foam::pow3(s.d);
+        s.Uf = Zero;
+        s.gradP = Zero;
+        s.eps = 0;
+        for (label k = kernel_.begin(i); k < kernel_.end(i); ++k)
+        {
+            const label c = kernel_.cell(k);
+            const scalar w = kernel_.weight(k);
+            s.Uf += w*U[c];
+            s.gradP += w*gradP[c];
+            s.eps += w*eps[c];
+        }
+
+        particleForce f;
+        for (const forceModel& m : forces_)
+        {
+            m.add(s, f);
+        }
+        // Formulation B: the fluid equation has -grad(p), not -eps grad(p);
+        // the drag it exchanges is the A-drag over eps (Zhou et al. 2010)
+        if (divideByEps) f.beta /= s.eps;
+
+        heldForce_[i] = f.beta*(s.Uf - s.v) + f.explicitForce;
+        // The part exchanged with the fluid (the pressure force of
+        // formulation A is carried by the fluid's own -eps grad(p))
+        sumParticle += f.beta*(s.Uf - s.v) - f.fluidReaction;
+
+        for (label k = kernel_.begin(i); k < kernel_.end(i); ++k)
+        {
+            const label c = kernel_.cell(k);
+            const scalar w = kernel_.weight(k)/(rhoF*V[c]);
+            K[c] += w*f.beta;
+            KU[c] += w*f.beta*s.v;
+            fE[c] += w*f.fluidReaction;
+        }
+    }
+    Ksl.correctBoundaryConditions();
+    KslUs.correctBoundaryConditions();
+    fExplicit.correctBoundaryConditions();
+
+    // Momentum check: what the fluid loses, evaluated with the same U
+    vector sumFluid(Zero);
+    forAll(K, c)
+    {
+        sumFluid += rhoF*V[c]*(-K[c]*U[c] + KU[c] + fE[c]);
+    }
+    reduce(sumParticle, sumOp<vector>());
+    reduce(sumFluid, sumOp<vector>());
+    const scalar scale = max(mag(sumParticle), VSMALL);
+    momentumError_ = (sumParticle + sumFluid)/scale;
+    timeForces_ = clock.elapsedTime();
+}
+
+
+void Foam::particleCloud::giveForces()
+{
+    const int n = engine_.nLocal();
+    vectorField F(n, Zero);
+    for (label i = 0; i < nOwnHeld_; ++i)
+    {
+        F[heldOwnIndex_[i]] = heldForce_[i];
+    }
+    exchange_.returnForces
+    (
+        SubList<vector>(heldForce_, heldForce_.size() - nOwnHeld_, nOwnHeld_),
+        F
+    );
+    for (int i = 0; i < n; ++i)
+    {
+        double* f = engine_.force(i);
+        f[0] = F[i].x();
+        f[1] = F[i].y();
+        f[2] = F[i].z();
+    }
+}
+
+
+void Foam::particleCloud::evolve
+(
+    volScalarField& eps,
+    const volVectorField& U,
+    const volScalarField& p,
+    volScalarField& Ksl,
+    volVectorField& KslUs,
+    volVectorField& fExplicit
+)
+{
+    // Frozen particles are gathered once; moving ones at every step
+    if (control_.moveParticles() || !gathered_)
+    {
+        gather(eps);
+    }
+    else
+    {
+        // Keep eps constant in time (no spurious d(eps)/dt)
+        eps.primitiveFieldRef() = eps.oldTime().primitiveField();
+        eps.correctBoundaryConditions();
+    }
+
+    computeForces(eps, U, p, Ksl, KslUs, fExplicit);
+
+    if (control_.moveParticles())
+    {
+        giveForces();
+        clockTime clock;
+        engine_.run(control_.demStepsPerCoupling());
+        timeDem_ = clock.elapsedTime();
+    }
+}
+
+
+Foam::label Foam::particleCloud::nParticles() const
+{
+    return returnReduce(held_.x.size(), sumOp<label>());
+}
+
+
+void Foam::particleCloud::report() const
+{
+    Info<< "Coupling: particles " << nParticles()
+        << " (misfits routed " << nMisfits_ << ")"
+        << ", volume error " << volumeError_
+        << ", momentum error " << mag(momentumError_)
+        << ", floored cells " << nFloored_
+        << ", time locate " << timeLocate_ << " s, forces " << timeForces_
+        << " s, DEM " << timeDem_ << " s" << nl;
+}

@@ -1,0 +1,105 @@
+/*---------------------------------------------------------------------------*\
+    libcoupling: particleCloud
+
+    The coupling step between the fluid solver and the DEM, in the order of
+    one coupling interval:
+      gather   owned atoms from LIGGGHTS, locate them (locateModel), route
+               misfits to the rank owning their cell (particleExchange),
+               build each particle's kernel (voidFractionModel) -> eps
+      forces   sample the fluid at each particle with its kernel, sum the
+               force models, deposit the implicit drag coefficient Ksl,
+               Ksl*Us and the explicit reactions on the cells
+      give     forces back to LIGGGHTS's couple/cfd/force array
+      run      advance the DEM by one coupling interval
+    The modes of couplingControl decide which of these run.
+\*---------------------------------------------------------------------------*/
+
+#ifndef particleCloud_H
+#define particleCloud_H
+
+#include "fvCFD.H"
+#include "couplingControl.H"
+#include "liggghtsEngine.H"
+#include "locateModel.H"
+#include "voidFractionModel.H"
+#include "forceModel.H"
+#include "particleKernel.H"
+#include "particleExchange.H"
+#include "Map.H"
+
+namespace Foam
+{
+
+class particleCloud
+{
+    const fvMesh& mesh_;
+    const couplingControl& control_;
+    vector g_;
+
+    liggghtsEngine engine_;
+    autoPtr<locateModel> locate_;
+    autoPtr<voidFractionModel> voidFraction_;
+    PtrList<forceModel> forces_;
+    particleExchange exchange_;
+
+    //- Cell of each atom (by id) at the previous coupling step
+    Map<label> cellCache_;
+
+    // Particles held this step: this rank's own located atoms, then guests
+    particleExchange::particleData held_;
+    DynamicList<label> heldOwnIndex_;   //!< LIGGGHTS local index (own only)
+    label nOwnHeld_;
+    particleKernel kernel_;
+    DynamicList<vector> heldForce_;
+    bool gathered_;
+
+    // Diagnostics of the last step
+    scalar volumeError_;
+    vector momentumError_;
+    label nFloored_;
+    label nMisfits_;
+    scalar timeLocate_, timeForces_, timeDem_;
+
+    void gather(volScalarField& eps);
+    void computeVoidFraction(volScalarField& eps);
+    void computeForces
+    (
+        const volScalarField& eps,
+        const volVectorField& U,
+        const volScalarField& p,
+        volScalarField& Ksl,
+        volVectorField& KslUs,
+        volVectorField& fExplicit
+    );
+    void giveForces();
+
+public:
+
+    particleCloud(const fvMesh& mesh, const couplingControl& control);
+
+    //- One coupling step (see above); updates eps and the exchange fields
+    void evolve
+    (
+        volScalarField& eps,
+        const volVectorField& U,
+        const volScalarField& p,
+        volScalarField& Ksl,
+        volVectorField& KslUs,
+        volVectorField& fExplicit
+    );
+
+    //- Global number of particles held (= DEM atoms inside the mesh)
+    label nParticles() const;
+
+    //- |sum V_p - sum (1-eps) V| / sum V_p of the last step (before floor)
+    scalar volumeError() const { return volumeError_; }
+
+    liggghtsEngine& engine() { return engine_; }
+
+    //- One line of diagnostics for the log
+    void report() const;
+};
+
+} // End namespace Foam
+
+#endif

@@ -1,0 +1,66 @@
+/*---------------------------------------------------------------------------*\
+    libcoupling: particleKernel
+
+    The cells each particle covers and the share of the particle in each
+    (weights summing to 1), stored compressed (one offset per particle).
+    The void-fraction model builds it; the same weights then average
+    particle quantities to cells and interpolate cell fields to particles,
+    so that the two directions are exact adjoints (momentum conserved).
+\*---------------------------------------------------------------------------*/
+
+#ifndef particleKernel_H
+#define particleKernel_H
+
+#include "DynamicList.H"
+#include "scalar.H"
+#include "label.H"
+
+namespace Foam
+{
+
+class particleKernel
+{
+    DynamicList<label> offsets_;
+    DynamicList<label> cells_;
+    DynamicList<scalar> weights_;
+
+public:
+
+    particleKernel() : offsets_(1, 0) {}
+
+    void clear()
+    {
+        offsets_.clear();
+        offsets_.append(0);
+        cells_.clear();
+        weights_.clear();
+    }
+
+    //- Add a weight for the particle being built (merges a repeated cell)
+    void add(const label celli, const scalar w)
+    {
+        for (label k = offsets_.last(); k < cells_.size(); ++k)
+        {
+            if (cells_[k] == celli)
+            {
+                weights_[k] += w;
+                return;
+            }
+        }
+        cells_.append(celli);
+        weights_.append(w);
+    }
+
+    //- Close the particle being built
+    void close() { offsets_.append(cells_.size()); }
+
+    label nParticles() const { return offsets_.size() - 1; }
+    label begin(const label i) const { return offsets_[i]; }
+    label end(const label i) const { return offsets_[i + 1]; }
+    label cell(const label k) const { return cells_[k]; }
+    scalar weight(const label k) const { return weights_[k]; }
+};
+
+} // End namespace Foam
+
+#endif

@@ -1,0 +1,11 @@
+#include "centreVoidFraction.H"
+#include "addToRunTimeSelectionTable.H"
+
+namespace Foam
+{
+    defineTypeNameAndDebug(centreVoidFraction, 0);
+    addToRunTimeSelectionTable
+    (
+        voidFractionModel, centreVoidFraction, dictionary
+    );
+}

@@ -1,0 +1,66 @@
+#include "dividedVoidFraction.H"
+#include "addToRunTimeSelectionTable.H"
+
+namespace Foam
+{
+    defineTypeNameAndDebug(dividedVoidFraction, 0);
+    addToRunTimeSelectionTable
+    (
+        voidFractionModel, dividedVoidFraction, dictionary
+    );
+}
+
+
+Foam::dividedVoidFraction::dividedVoidFraction
+(
+    const dictionary& dict,
+    const fvMesh& mesh,
+    const locateModel& locate
+)
+:
+    voidFractionModel(dict, mesh, locate),
+    unitPoints_()
+{
+    // 14 directions: 6 along the axes, 8 along the diagonals
+    List<vector> dirs;
+    for (direction c = 0; c < 3; ++c)
+    {
+        vector e(Zero);
+        e[c] = 1;
+        dirs.append(e);
+        dirs.append(-e);
+    }
+    for (int sx = -1; sx <= 1; sx += 2)
+    for (int sy = -1; sy <= 1; sy += 2)
+    for (int sz = -1; sz <= 1; sz += 2)
+    {
+        dirs.append(vector(sx, sy, sz)/Foam::sqrt(3.0));
+    }
+
+    // Equal-volume parts: core (1/29), shell 1 (14/29), shell 2 (14/29);
+    // each shell's point at the radius that halves its volume
+    const scalar r1 = Foam::cbrt(8.0/29.0);
+    const scalar r2 = Foam::cbrt(22.0/29.0);
+    unitPoints_.append(vector::zero);
+    for (const vector& d : dirs) unitPoints_.append(r1*d);
+    for (const vector& d : dirs) unitPoints_.append(r2*d);
+}
+
+
+void Foam::dividedVoidFraction::addParticle
+(
+    const point& p,
+    const scalar r,
+    const label celli,
+    particleKernel& kernel
+) const
+{
+    const scalar w = 1.0/unitPoints_.size();
+    for (const vector& u : unitPoints_)
+    {
+        label c = locate_.locate(p + r*u, celli);
+        if (c < 0) c = celli;   // outside the local mesh: keep it here
+        kernel.add(c, w);
+    }
+    kernel.close();
+}

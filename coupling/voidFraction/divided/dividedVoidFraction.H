@@ -1,0 +1,52 @@
+/*---------------------------------------------------------------------------*\
+    libcoupling: dividedVoidFraction ('divided')
+
+    The sphere is cut into 29 parts of equal volume: a core and two shells
+    of 14 parts each (6 axis and 8 diagonal directions); each part's volume
+    goes to the cell holding its representative point. Smooths eps for
+    particles comparable with cells.
+\*---------------------------------------------------------------------------*/
+
+#ifndef dividedVoidFraction_H
+#define dividedVoidFraction_H
+
+#include "voidFractionModel.H"
+
+namespace Foam
+{
+
+class dividedVoidFraction
+:
+    public voidFractionModel
+{
+    //- Offsets of the 29 points for a unit radius
+    List<vector> unitPoints_;
+
+public:
+
+    TypeName("divided");
+
+    dividedVoidFraction
+    (
+        const dictionary& dict,
+        const fvMesh& mesh,
+        const locateModel& locate
+    );
+
+    void addParticle
+    (
+        const point& p,
+        const scalar r,
+        const label celli,
+        particleKernel& kernel
+    ) const override;
+
+    word description() const override
+    {
+        return "particle volume split over the cells it overlaps (29 parts)";
+    }
+};
+
+} // End namespace Foam
+
+#endif

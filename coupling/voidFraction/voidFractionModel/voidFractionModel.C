@@ -1,0 +1,32 @@
+#include "voidFractionModel.H"
+
+namespace Foam
+{
+    defineTypeNameAndDebug(voidFractionModel, 0);
+    defineRunTimeSelectionTable(voidFractionModel, dictionary);
+}
+
+
+Foam::autoPtr<Foam::voidFractionModel> Foam::voidFractionModel::New
+(
+    const dictionary& dict,
+    const fvMesh& mesh,
+    const locateModel& locate
+)
+{
+    const word modelType(dict.get<word>("voidFractionModel"));
+
+    auto cstrIter = dictionaryConstructorTablePtr_->cfind(modelType);
+    if (!cstrIter.found())
+    {
+        FatalIOErrorInLookup
+        (
+            dict, "voidFractionModel", modelType,
+            *dictionaryConstructorTablePtr_
+        ) << exit(FatalIOError);
+    }
+    autoPtr<voidFractionModel> model(cstrIter()(dict, mesh, locate));
+    Info<< "Coupling: voidFractionModel " << modelType << ": "
+        << model->description() << nl;
+    return model;
+}

@@ -1,0 +1,28 @@
+// Volume-averaged momentum, per unit fluid density. The drag is split into
+// its implicit part (Ksl U, in the matrix) and explicit parts; the body
+// forces enter the pressure equation on faces (see pEqn.H).
+fvVectorMatrix UEqn
+(
+    fvm::ddt(voidfraction, U)
+  + fvm::div(phi, U)
+  - fvm::laplacian(voidfraction*nu, U)
+  - fvc::div(voidfraction*nu*dev2(T(fvc::grad(U))))
+  + fvm::Sp(Ksl, U)
+);
+
+UEqn.relax();
+
+// eps g + Ksl Us + reactions of the explicit particle forces
+const volVectorField bodyForce("bodyForce", voidfraction*g + KslUs + fExplicit);
+
+if (pimple.momentumPredictor())
+{
+    if (formulationA)
+    {
+        solve(UEqn == bodyForce - voidfraction*fvc::grad(p));
+    }
+    else
+    {
+        solve(UEqn == bodyForce - fvc::grad(p));
+    }
+}

@@ -1,0 +1,82 @@
+// The coupling settings (constant/couplingProperties) and the fluid
+couplingControl coupling(runTime);
+
+Info<< "Reading transportProperties" << endl;
+IOdictionary transportProperties
+(
+    IOobject
+    (
+        "transportProperties",
+        runTime.constant(),
+        mesh,
+        IOobject::MUST_READ_IF_MODIFIED,
+        IOobject::NO_WRITE
+    )
+);
+const dimensionedScalar nu("nu", dimViscosity, transportProperties);
+
+#include "readGravitationalAcceleration.H"
+
+Info<< "Reading field p (kinematic)" << endl;
+volScalarField p
+(
+    IOobject("p", runTime.timeName(), mesh, IOobject::MUST_READ, IOobject::AUTO_WRITE),
+    mesh
+);
+
+Info<< "Reading field U" << endl;
+volVectorField U
+(
+    IOobject("U", runTime.timeName(), mesh, IOobject::MUST_READ, IOobject::AUTO_WRITE),
+    mesh
+);
+
+// Fluid volume fraction, from the particles
+volScalarField voidfraction
+(
+    IOobject("voidfraction", runTime.timeName(), mesh, IOobject::NO_READ, IOobject::AUTO_WRITE),
+    mesh,
+    dimensionedScalar("one", dimless, 1.0),
+    zeroGradientFvPatchScalarField::typeName
+);
+voidfraction.oldTime();
+
+// Fluid-particle exchange, per unit fluid mass: the implicit coefficient
+// Ksl [1/s], Ksl times the averaged particle velocity, explicit reactions
+volScalarField Ksl
+(
+    IOobject("Ksl", runTime.timeName(), mesh, IOobject::NO_READ, IOobject::AUTO_WRITE),
+    mesh,
+    dimensionedScalar("zero", dimless/dimTime, 0.0),
+    zeroGradientFvPatchScalarField::typeName
+);
+volVectorField KslUs
+(
+    IOobject("KslUs", runTime.timeName(), mesh, IOobject::NO_READ, IOobject::NO_WRITE),
+    mesh,
+    dimensionedVector(dimAcceleration, Zero),
+    zeroGradientFvPatchVectorField::typeName
+);
+volVectorField fExplicit
+(
+    IOobject("fExplicit", runTime.timeName(), mesh, IOobject::NO_READ, IOobject::NO_WRITE),
+    mesh,
+    dimensionedVector(dimAcceleration, Zero),
+    zeroGradientFvPatchVectorField::typeName
+);
+
+// Flux of eps*U (continuity: d(eps)/dt + div(phi) = 0)
+surfaceScalarField phi
+(
+    IOobject("phi", runTime.timeName(), mesh, IOobject::READ_IF_PRESENT, IOobject::AUTO_WRITE),
+    fvc::interpolate(voidfraction)*fvc::flux(U)
+);
+
+label pRefCell = 0;
+scalar pRefValue = 0.0;
+setRefCell(p, pimple.dict(), pRefCell, pRefValue);
+mesh.setFluxRequired(p.name());
+
+// Coefficient of grad(p) in the momentum equation: eps (A) or 1 (B)
+const bool formulationA =
+    coupling.formulation() == couplingControl::formulationType::A;

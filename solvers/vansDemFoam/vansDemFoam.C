@@ -1,0 +1,91 @@
+/*---------------------------------------------------------------------------*\
+Application
+    vansDemFoam
+
+Description
+    Unresolved CFD-DEM: the volume-averaged incompressible Navier-Stokes
+    equations (PIMPLE) of a liquid carrying particles, coupled in the same
+    process and MPI job to LIGGGHTS through libcoupling.
+
+    The coupling mode of constant/couplingProperties selects what runs:
+      coupled          two-way: DEM and fluid advance together
+      frozenParticles  particles fixed in place, fluid solved (fixed beds)
+      prescribedFluid  the fluid fields of the start time are given and kept;
+                       particles feel them (one-way, no fluid solve)
+    Formulation A (-eps grad p on the fluid, -V grad p on particles) or B
+    (-grad p on the fluid only, buoyancy on particles).
+\*---------------------------------------------------------------------------*/
+
+#include "fvCFD.H"
+#include "pimpleControl.H"
+#include "fixedFluxPressureFvPatchScalarField.H"
+#include "particleCloud.H"
+#include "clockTime.H"
+
+int main(int argc, char *argv[])
+{
+    argList::addNote
+    (
+        "Volume-averaged incompressible PIMPLE solver coupled to LIGGGHTS"
+    );
+
+    #include "postProcess.H"
+    #include "setRootCase.H"
+    #include "createTime.H"
+    #include "createMesh.H"
+
+    pimpleControl pimple(mesh);
+
+    #include "createFields.H"
+
+    particleCloud cloud(mesh, coupling);
+
+    const scalar tStart = runTime.startTime().value();
+    const scalar tEnd = runTime.endTime().value();
+    clockTime wallClock;
+    scalar lastProgress = -GREAT;
+
+    Info<< "\nStarting time loop\n" << endl;
+
+    while (runTime.loop())
+    {
+        Info<< "Time = " << runTime.timeName() << nl;
+
+        if (coupling.couplingStep(runTime))
+        {
+            cloud.evolve(voidfraction, U, p, Ksl, KslUs, fExplicit);
+            cloud.report();
+        }
+
+        if (coupling.solveFluid())
+        {
+            while (pimple.loop())
+            {
+                #include "UEqn.H"
+
+                while (pimple.correct())
+                {
+                    #include "pEqn.H"
+                }
+            }
+        }
+
+        runTime.write();
+
+        // Progress: simulated time, share done, estimated time left
+        const scalar done = (runTime.value() - tStart)/max(tEnd - tStart, VSMALL);
+        const scalar elapsed = wallClock.elapsedTime();
+        if (elapsed - lastProgress < 5 && !runTime.writeTime() && runTime.run())
+        {
+            continue;
+        }
+        lastProgress = elapsed;
+        Info<< "Progress: t = " << runTime.value() << " s, "
+            << label(100*done) << " % done, elapsed " << elapsed
+            << " s, ETA " << (done > 0 ? elapsed*(1 - done)/done : 0) << " s"
+            << nl << endl;
+    }
+
+    Info<< "End\n" << endl;
+    return 0;
+}
