@@ -1,8 +1,8 @@
 """Gaussian coarse graining (MercuryDPM style), the smooth alternative to eq. (3)'s binning.
 
 A particle of volume ``V_i`` at ``r_i`` contributes ``V_i W(r - r_i)`` to the solid fraction,
-with the normalised Gaussian ``W(r) = (2 pi w^2)^(-d/2) exp(-|r|^2 / (2 w^2))`` cut off at
-``cutoff * w`` (default 3 w). Fields are evaluated at *points* (the bin centres, so the two
+with the Gaussian ``W(r) = (2 pi w^2)^(-d/2) exp(-|r|^2 / (2 w^2))`` cut off at the radius
+``cutoff * w`` (default 3 w) and renormalised so that the truncated kernel integrates to one. Fields are evaluated at *points* (the bin centres, so the two
 methods can be compared cell by cell); they do not depend on where bin edges are placed and,
 time averaged, converge to the continuum field as ``w -> 0`` (given enough samples). Use
 ``w >= Delta/2`` when the evaluation grid has spacing ``Delta`` so that integrals over the
@@ -19,29 +19,50 @@ Two accumulators:
 
 from __future__ import annotations
 
+from math import erf, exp, pi, sqrt
+
 import numpy as np
 
 from .dump import Frame
 from .grid import Axes, Grid
 
 
+def truncated_mass(cutoff: float, dim: int) -> float:
+    """Fraction of a d-dimensional unit Gaussian inside the radius ``cutoff`` (d = 1 or 3)."""
+    c = float(cutoff)
+    if dim == 1:
+        return erf(c / sqrt(2.0))
+    if dim == 3:
+        return erf(c / sqrt(2.0)) - sqrt(2.0 / pi) * c * exp(-0.5 * c * c)
+    raise ValueError("dim must be 1 or 3")
+
+
 def gaussian_stencil(x: np.ndarray, lo: float, h: float, n: int, w: float,
-                     cutoff: float = 3.0) -> tuple[np.ndarray, np.ndarray]:
+                     cutoff: float = 3.0, radial: bool = False
+                     ) -> tuple[np.ndarray, np.ndarray] | tuple[np.ndarray, np.ndarray, np.ndarray]:
     """1-D Gaussian weights of points ``x`` at nodes ``lo + (j + 1/2) h``, ``j = 0..n-1``.
 
     Returns ``(idx, wt)`` of shape ``(len(x), K)``; nodes outside the range get weight 0 (index
-    clipped). ``wt`` is the normalised 1-D Gaussian density (units 1/length).
+    clipped). ``wt`` is the 1-D Gaussian density (units 1/length) cut at ``cutoff * w`` and
+    renormalised so that the truncated kernel integrates to one (as MercuryDPM does). With
+    ``radial=True`` no cut or renormalisation is applied and the squared distances are returned
+    as a third array (the caller cuts in 3-D).
+
+    Sampling the kernel on nodes of spacing ``h`` integrates to one within about
+    ``2 exp(-2 pi^2 w^2 / h^2)`` (1.4 % at ``w = h/2``, 3e-5 at ``w = 0.75 h``).
     """
-    half = int(np.ceil(cutoff * w / h)) + 1
+    half = int(np.floor(cutoff * w / h))          # nodes within cutoff*w on either side
     j0 = np.floor((x - lo) / h - 0.5).astype(np.int64)
-    off = np.arange(-half + 1, half + 1)
+    off = np.arange(-half, half + 2)
     idx = j0[:, None] + off[None, :]
     xn = lo + (idx + 0.5) * h
     d2 = (xn - x[:, None]) ** 2
     wt = np.exp(-0.5 * d2 / w ** 2) / (np.sqrt(2.0 * np.pi) * w)
-    bad = (idx < 0) | (idx >= n) | (d2 > (cutoff * w) ** 2)
-    wt[bad] = 0.0
-    return np.clip(idx, 0, n - 1), wt
+    if radial:
+        wt[(idx < 0) | (idx >= n)] = 0.0
+        return np.clip(idx, 0, n - 1), wt, d2
+    wt[(idx < 0) | (idx >= n) | (d2 > (cutoff * w) ** 2)] = 0.0
+    return np.clip(idx, 0, n - 1), wt / truncated_mass(cutoff, 1)
 
 
 class CGProfile:
@@ -102,6 +123,7 @@ class CGField:
         self.grid, self.w, self.cutoff, self.chunk = grid, w, cutoff, chunk
         self.fields = list(fields) if fields is not None else []
         self.diameter = diameter
+        self.norm = truncated_mass(cutoff, 3)
         self.vol = np.zeros(grid.ncells)
         self.vol_phi = {f: np.zeros(grid.ncells) for f in self.fields}
         self.nframes = 0
@@ -115,12 +137,14 @@ class CGField:
         for a in range(0, len(frame), self.chunk):
             sl = slice(a, a + self.chunk)
             st = [gaussian_stencil(pos[sl, k], g.lo[k], g.spacing[k], g.shape[k], self.w,
-                                   self.cutoff) for k in range(3)]
-            (ix, wx), (iy, wy), (iz, wz) = st
+                                   self.cutoff, radial=True) for k in range(3)]
+            (ix, wx, dx), (iy, wy, dy), (iz, wz, dz) = st
             flat = ((ix[:, :, None, None] * g.shape[1] + iy[:, None, :, None]) * g.shape[2]
                     + iz[:, None, None, :]).reshape(len(ix), -1)
-            wt = (wx[:, :, None, None] * wy[:, None, :, None] * wz[:, None, None, :]).reshape(
-                len(ix), -1)
+            r2 = dx[:, :, None, None] + dy[:, None, :, None] + dz[:, None, None, :]
+            wt = wx[:, :, None, None] * wy[:, None, :, None] * wz[:, None, None, :]
+            wt = np.where(r2 <= (self.cutoff * self.w) ** 2, wt, 0.0).reshape(len(ix), -1)
+            wt /= self.norm
             self.vol += np.bincount(flat.ravel(), (wt * vol[sl, None]).ravel(), g.ncells)
             for f, p in zip(self.fields, phis):
                 self.vol_phi[f] += np.bincount(flat.ravel(),
