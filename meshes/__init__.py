@@ -27,7 +27,12 @@ def params(name: str, **overrides: Any) -> Chute | Constriction:
     if name not in PRESETS:
         raise ValueError(f"geometry: unknown name {name!r}; known: {', '.join(sorted(PRESETS))}")
     family, kw = PRESETS[name]
-    return FAMILIES[family](**{**kw, **overrides})
+    cls = FAMILIES[family]
+    # an override of one of a group of alternative parameters replaces the preset's choice
+    for group in getattr(cls, "ALTERNATIVES", ()):
+        if set(group) & set(overrides):
+            kw = {k: v for k, v in kw.items() if k not in group}
+    return cls(**{**kw, **overrides})
 
 
 __all__ = ["Chute", "Constriction", "FAMILIES", "PRESETS", "params"]

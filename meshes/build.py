@@ -34,8 +34,8 @@ def make(p, case: Path, dem_dir: Path | None = None, stl_edge: float | None = No
     """Mesh geometry ``p`` into ``case``.
 
     Writes ``<case>/constant/polyMesh`` and, in ``dem_dir`` (default ``<case>/dem/mesh``): the
-    gmsh file ``fluid.msh``, one ASCII STL per patch ``<patch>.stl``, ``allWalls.stl`` (all wall
-    patches in one solid), optionally ``walls.data`` (fixed particles of diameter ``d_w`` behind
+    gmsh file ``fluid.msh``, one ASCII STL per patch ``<patch>.stl``, ``allWalls.stl`` (every
+    patch a particle cannot cross, i.e. not of type ``patch``, in one solid), optionally ``walls.data`` (fixed particles of diameter ``d_w`` behind
     ``wall_patches``) and ``geometry.json`` (parameters, gravity, patches, exact and measured
     volume and areas). ``stl_edge``: longest STL triangle edge (default 4 cells).
     """
@@ -66,7 +66,7 @@ def make(p, case: Path, dem_dir: Path | None = None, stl_edge: float | None = No
     for q in patches:
         tri = stl.triangulate([f for f in faces if f.patch == q.name], edge)
         res.stl[q.name] = stl.write(dem / f"{q.name}.stl", q.name, tri)
-        if q.type == "wall":
+        if q.type != "patch":  # everything a particle cannot cross: wall, empty, symmetry
             walls.append(tri)
     if walls:
         res.stl["allWalls"] = stl.write(dem / "allWalls.stl", "allWalls",

@@ -25,6 +25,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
+from typing import ClassVar
 
 import numpy as np
 
@@ -48,6 +49,9 @@ class Constriction(Sizing):
     thickness: float | None = None       # z extent; None: 1.2 d_p (2-D) or W (3-D) [m]
     front_back: str | None = None        # empty | symmetry | wall; None: empty (2-D), wall (3-D)
     d_p: float = 4.0e-3
+
+    #: give one of these; overriding one drops a preset's value of the other
+    ALTERNATIVES: ClassVar[tuple[tuple[str, ...], ...]] = (("opening", "opening_to_particle"),)
 
     def __post_init__(self) -> None:
         super().__post_init__()

@@ -94,7 +94,7 @@ def test_mesh_and_stl_measures(built, gid, c):
             continue
         assert m.patch_area[name] == pytest.approx(area, rel=TOL), name
         assert stl.area(triangles[name]) == pytest.approx(area, rel=TOL), name
-    wall_area = sum(a for n, a in m.patch_area.items() if types[n] == "wall")
+    wall_area = sum(a for n, a in m.patch_area.items() if types[n] != "patch")
     assert stl.area(stl.read(r.stl["allWalls"])) == pytest.approx(wall_area, rel=TOL)
 
 

@@ -1,0 +1,54 @@
+"""The command a case's Allrun calls: meshes/make <name> [key=value ...] --case DIR."""
+from __future__ import annotations
+
+import json
+import subprocess
+from pathlib import Path
+
+import pytest
+
+MAKE = Path(__file__).resolve().parents[2] / "meshes" / "make"
+
+
+def make(*args: str) -> subprocess.CompletedProcess:
+    return subprocess.run([str(MAKE), *args], capture_output=True, text=True, timeout=120)
+
+
+def test_make_writes_the_case(openfoam, tmp_path):
+    case = tmp_path / "case"
+    r = make("constriction-small", "d_p=3e-3", "opening_to_particle=5", "--case", str(case),
+             "--wall-particles", "constrictionWalls")
+    assert r.returncode == 0, r.stderr
+    dem = case / "dem" / "mesh"
+    for name in ("points", "faces", "owner", "neighbour", "boundary"):
+        assert (case / "constant" / "polyMesh" / name).is_file()
+    for name in ("inlet", "outlet", "walls", "constrictionWalls", "frontAndBack", "allWalls"):
+        assert (dem / f"{name}.stl").is_file()
+        assert str(dem / f"{name}.stl") in r.stdout
+    assert "checkMesh OK" in r.stdout and str(case / "constant" / "polyMesh") in r.stdout
+    info = json.loads((dem / "geometry.json").read_text())
+    assert info["parameters"]["opening"] == pytest.approx(0.015)
+    assert info["gravity"] == [0.0, -9.81, 0.0]
+    assert info["mesh"]["volume"] == pytest.approx(info["exact"]["volume"], rel=1e-9)
+    data = (dem / "walls.data").read_text().splitlines()
+    n = int(data[2].split()[0])
+    assert data[2].endswith("atoms") and len(data) == data.index("Atoms") + 2 + n
+
+
+@pytest.mark.parametrize("args, message", [
+    (["chute-small", "exit_ratio=1.2"], "exit_ratio: b_c/b_0 must be < 1"),
+    (["constriction", "opening=0.002"], "opening: w = 0.002 m is not larger than a particle"),
+    (["chute", "lenght=1"], "lenght: unknown parameter"),
+    (["hopper"], "unknown geometry 'hopper'"),
+    (["chute", "length"], "expected key=value"),
+])
+def test_make_rejects_bad_input(tmp_path, args, message):
+    r = make(*args, "--case", str(tmp_path))
+    assert r.returncode == 2 and message in r.stderr
+    assert not (tmp_path / "constant").exists()
+
+
+def test_make_lists_presets():
+    r = make("--list")
+    assert r.returncode == 0
+    assert all(n in r.stdout for n in ("chute-dry", "chute-wet", "constriction-3d"))
