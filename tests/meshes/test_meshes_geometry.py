@@ -3,6 +3,7 @@ areas of the OpenFOAM mesh and of the STL against closed-form values (1e-6 relat
 from __future__ import annotations
 
 import math
+import re
 
 import numpy as np
 import pytest
@@ -72,9 +73,12 @@ def _build(built, gid, c):
 def test_checkmesh_and_patches(built, gid, c):
     from meshes.foam import read_boundary
 
-    p, r, case, _, types = _build(built, gid, c)
+    p, r, case, exact, types = _build(built, gid, c)
     assert r.check is not None and r.check.ok, r.check.output[-2000:]
     assert r.check.cells == sum(r.cells.values())
+    # OpenFOAM's own cell volumes (checkMesh prints 17 digits with the scratch controlDict)
+    total = re.search(r"Total volume = ([-+0-9.eE]+)", r.check.output)
+    assert total and float(total.group(1).rstrip(".")) == pytest.approx(exact["volume"], rel=TOL)
     boundary = read_boundary(case)
     assert {n: d["type"] for n, d in boundary.items()} == types
     assert all(d["nFaces"] > 0 for d in boundary.values())
