@@ -118,9 +118,16 @@ def compute_profiles(paths: str | Sequence[str], cfg: ProfileConfig) -> ProfileR
     """Run the two passes (see the module docstring) and return profiles and diagnostics."""
     ax = cfg.axes
     frames = iter_frames(paths, cfg.dt)
-    first = next(frames, None)
-    if first is None:
+    head: list[Frame] = []            # frames up to the first non-empty one (for d_p)
+    for fr in frames:
+        head.append(fr)
+        if len(fr) or cfg.dp is not None:
+            break
+    if not head:
         raise ValueError(f"no frames in {paths}")
+    first = head[-1]
+    if cfg.dp is None and len(first) == 0:
+        raise ValueError(f"{paths}: every frame is empty")
     dp = cfg.dp if cfg.dp is not None else 2.0 * float(np.median(first.radius()))
     if cfg.bounds is not None:
         lo, hi = np.array(cfg.bounds, float).T
@@ -145,7 +152,7 @@ def compute_profiles(paths: str | Sequence[str], cfg: ProfileConfig) -> ProfileR
     prog = _Progress("pass 1 (series)", cfg.progress)
     one_pass = cfg.t_start is not None and cfg.tau is None
     acc = make_accumulators() if one_pass else []
-    for fr in itertools.chain([first], frames):
+    for fr in itertools.chain(head, frames):
         rows.append(_frame_series(fr, cfg, planes, half, dp))
         if one_pass and fr.time >= cfg.t_start - 1e-12 * abs(cfg.t_start):  # type: ignore
             for a in acc:
