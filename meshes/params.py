@@ -59,10 +59,6 @@ class Sizing:
         """Target cell edge h [m]."""
         return self.cell_to_particle * self.d_p
 
-    def particles_per_cell(self, solid_fraction: float = 0.55) -> float:
-        """Particles in a cubic cell of edge h at the given solid fraction."""
-        return solid_fraction * self.cell_to_particle ** 3 / (math.pi / 6.0)
-
 
 def coerce(cls: type, values: dict[str, str]) -> dict[str, Any]:
     """Convert ``key=value`` strings of the command line to the field types of dataclass ``cls``.
