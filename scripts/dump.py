@@ -15,6 +15,7 @@ import glob
 import gzip
 import itertools
 import re
+import warnings
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Callable, Iterable, Iterator, Sequence
@@ -134,7 +135,8 @@ def _expect_int(f, path: str, lineno: list[int], what: str) -> int:
 
 
 def iter_dump(paths: PathLike | Sequence[PathLike], dt: float | None = None,
-              select: Callable[[int], bool] | None = None) -> Iterator[Frame]:
+              select: Callable[[int], bool] | None = None, strict: bool = False
+              ) -> Iterator[Frame]:
     """Stream the frames of one or more LIGGGHTS ``dump custom`` files.
 
     Args:
@@ -142,6 +144,8 @@ def iter_dump(paths: PathLike | Sequence[PathLike], dt: float | None = None,
         dt: timestep size; sets ``Frame.time = timestep * dt``.
         select: predicate on the timestep; frames for which it is false are skipped without
             being parsed (their lines are read but not converted).
+        strict: raise on a truncated last frame; by default it is dropped with a warning (the
+            file of a running simulation usually ends in a partly written frame).
 
     Yields:
         :class:`Frame` objects in file order.
@@ -184,8 +188,12 @@ def iter_dump(paths: PathLike | Sequence[PathLike], dt: float | None = None,
                 block = list(itertools.islice(f, natoms))
                 lineno[0] += len(block)
                 if len(block) < natoms:
-                    raise DumpFormatError(f"{path}:{lineno[0]}: frame at timestep {timestep} "
-                                          f"truncated: {len(block)} of {natoms} particle lines")
+                    msg = (f"{path}:{lineno[0]}: frame at timestep {timestep} truncated: "
+                           f"{len(block)} of {natoms} particle lines")
+                    if strict:
+                        raise DumpFormatError(msg)
+                    warnings.warn(msg + " (dropped)", stacklevel=2)
+                    break
                 if select is not None and not select(timestep):
                     continue
                 data = _parse_block(block, len(columns), path, body_start)

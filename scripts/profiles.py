@@ -11,7 +11,8 @@ Two streaming passes over the dumps (memory: one frame):
 Outputs in ``--out``: ``profiles.csv`` (cross-sectional alpha, depth, velocities, flux, Fr along
 the stream axis), ``timeseries.csv``, ``fields.npz`` (the 3-D binned fields), ``fig3.png``
 (alpha and depth), ``fig5.png`` (alpha, depth, u, Fr), ``timeseries.png``, and with
-``--cg-width``: ``cg_profiles.csv`` and ``cg_vs_bin.csv`` (difference from binning).
+``--cg-width``: ``cg_profiles.csv`` and ``cg_vs_bin.csv`` (difference from binning: L1, L2, max
+over the stream positions at least ``3 w`` from the grid's ends, where the kernel is whole).
 
 Example (the paper preset; coordinates chute-aligned, z streamwise, y normal to the bed)::
 
@@ -202,8 +203,12 @@ def compute_profiles(paths: str | Sequence[str], cfg: ProfileConfig) -> ProfileR
         cg = {coord: prof[coord], "alpha": r["line_volume"] / area,
               "u": r["v" + coord], "line_volume": r["line_volume"]}
         res.cg[w] = cg
+        # compare away from the grid's stream ends, where the kernel is one-sided
+        zc = prof[coord]
+        inner = (zc - grid.lo[s] >= 3 * w * dp) & (grid.lo[s] + grid.shape[s] * grid.spacing[s]
+                                                   - zc >= 3 * w * dp)
         for q in ("alpha", "u"):
-            n = error_norms(cg[q], prof[q])
+            n = error_norms(np.where(inner, cg[q], np.nan), prof[q])
             res.cg_diff.append({"w_over_dp": w, "w": w * dp, "quantity": q, **n})
     res.meta = {
         "stream_axis": coord, "depth_axis": ax.name("depth"), "width_axis": ax.name("width"),

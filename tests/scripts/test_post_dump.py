@@ -82,9 +82,19 @@ def test_malformed_dump_names_the_line(tmp_path, edit, line, fragment):
     p = tmp_path / "bad.dump"
     p.write_text(edit(_text(GOOD)))
     with pytest.raises(DumpFormatError) as exc:
-        list(iter_dump(p))
+        list(iter_dump(p, strict=True))
     assert str(exc.value).startswith(f"{p}:{line}:"), str(exc.value)
     assert fragment in str(exc.value)
+
+
+def test_truncated_last_frame_is_dropped_with_a_warning(tmp_path):
+    p = tmp_path / "running.dump"
+    write_dump(p, frames(3))
+    text = p.read_text()
+    p.write_text(text[: len(text) - 200])          # the simulation is still writing frame 3
+    with pytest.warns(UserWarning, match="truncated"):
+        got = list(iter_dump(p))
+    assert [f.timestep for f in got] == [0, 100]
 
 
 def test_vtk_round_trip(tmp_path):
