@@ -33,6 +33,7 @@ from __future__ import annotations
 import argparse
 import csv
 import sys
+import warnings
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Sequence
@@ -60,6 +61,7 @@ class Series:
     value: np.ndarray
     uncertainty: np.ndarray | None
     first_line: int
+    file: str = ""
 
 
 def read_reference(path: str | Path) -> list[Series]:
@@ -131,7 +133,7 @@ def read_reference(path: str | Path) -> list[Series]:
     for (src, q, c), g in groups.items():
         unc = np.array(g["unc"])
         out.append(Series(src, q, c, np.array(g["pos"]), np.array(g["val"]),
-                          None if np.all(np.isnan(unc)) else unc, g["line"]))
+                          None if np.all(np.isnan(unc)) else unc, g["line"], path))
     return out
 
 
@@ -190,16 +192,26 @@ def error_norms(run: np.ndarray, ref: np.ndarray, sigma: np.ndarray | None = Non
 
 def compare(profile: dict[str, np.ndarray], reference: Sequence[Series],
             profile_name: str = "run") -> list[dict]:
-    """Norms of every reference series against the profile (columns dict)."""
-    rows = []
+    """Norms of every reference series against the profile (columns dict).
+
+    Series whose quantity or coordinate the profile lacks are skipped with a warning (a
+    reference may carry series in several coordinates); if none is left, it is an error.
+    """
+    rows, skipped = [], []
     for s in reference:
-        for col in (s.quantity, s.coordinate):
-            if col not in profile:
-                raise ReferenceError(f"line {s.first_line}: the run's profile ({profile_name}) "
-                                     f"has no column '{col}' (columns: {', '.join(profile)})")
+        missing = [c for c in (s.quantity, s.coordinate) if c not in profile]
+        if missing:
+            skipped.append(f"{s.file or 'reference'}:{s.first_line}: series {s.quantity} vs "
+                           f"{s.coordinate} ({s.source}): the run's profile ({profile_name}) has "
+                           f"no column '{missing[0]}'")
+            continue
         run_at = interpolate(profile[s.coordinate], profile[s.quantity], s.position)
         n = error_norms(run_at, s.value, s.uncertainty)
         rows.append({"source": s.source, "quantity": s.quantity, "coordinate": s.coordinate, **n})
+    if not rows:
+        raise ReferenceError("; ".join(skipped) + f" (profile columns: {', '.join(profile)})")
+    for msg in skipped:
+        warnings.warn(msg + " -- skipped", stacklevel=2)
     return rows
 
 
@@ -240,7 +252,8 @@ def main(argv: Sequence[str] | None = None) -> int:
     print(out / "norms.json")
     if not a.no_plots:
         from .plots import plot_overlay
-        keys = sorted({(s.quantity, s.coordinate) for s in refs})
+        keys = sorted({(s.quantity, s.coordinate) for s in refs
+                       if s.quantity in prof and s.coordinate in prof})
         for q, c in keys:
             ser = [vars(s) for s in refs if (s.quantity, s.coordinate) == (q, c)]
             safe = f"overlay_{q}_{c}".replace("/", "_over_")

@@ -96,6 +96,15 @@ def test_command_reports_errors(tmp_path, run_profile, capsys):
     assert "no column 'height'" in capsys.readouterr().err
 
 
+def test_series_in_absent_coordinates_are_skipped(tmp_path, run_profile):
+    ref = tmp_path / "two.csv"
+    ref.write_text(HEADER + "depth,z,0.1,1.2,,a\ndepth,x/L,0.1,1.2,,a\n")
+    prof, _ = read_table(run_profile)
+    with pytest.warns(UserWarning, match=r"two.csv:3: .*no column 'x/L'"):
+        rows = C.compare(prof, C.read_reference(ref))
+    assert len(rows) == 1 and rows[0]["coordinate"] == "z"
+
+
 def test_theory_reference_round_trip(tmp_path):
     """scripts.theory writes a reference in the schema; compare of the theory with itself = 0."""
     from scripts import theory
