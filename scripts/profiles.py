@@ -71,6 +71,14 @@ class ProfileConfig:
     progress: bool = True
 
 
+class SteadyStateError(RuntimeError):
+    """No steady state in the series; carries them (``series``, ``steady``) for inspection."""
+
+    def __init__(self, msg: str, series: dict[str, np.ndarray], steady: list[SteadyResult]):
+        super().__init__(msg)
+        self.series, self.steady = series, steady
+
+
 @dataclass
 class ProfileResult:
     profile: dict[str, np.ndarray]
@@ -172,8 +180,9 @@ def compute_profiles(paths: str | Sequence[str], cfg: ProfileConfig) -> ProfileR
                                        window=cfg.steady_window)
         if t_steady is None:
             bad = ", ".join(r.name for r in steady if not r.steady)
-            raise RuntimeError(f"no steady state detected ({bad} still changing at the end of "
-                               f"the run, t = {t[-1]:.4g} s); run longer or give --t-start")
+            raise SteadyStateError(f"no steady state detected ({bad} still changing at the end "
+                                   f"of the run, t = {t[-1]:.4g} s); run longer or give "
+                                   "--t-start", {"t": t, **series}, steady)
     t_end = float(t[-1])
     t0 = t_steady if cfg.tau is None else max(t_steady, t_end - cfg.tau)
     if cfg.tau is not None and t_end - cfg.tau < t_steady:
@@ -324,6 +333,14 @@ def main(argv: Sequence[str] | None = None) -> int:
     t0 = time.time()
     try:
         res = compute_profiles(a.dumps, cfg)
+    except SteadyStateError as exc:
+        out = Path(a.out)
+        out.mkdir(parents=True, exist_ok=True)
+        write_table(out / "timeseries.csv", exc.series)
+        plot_series(exc.series["t"], {k: v for k, v in exc.series.items() if k != "t"},
+                    out / "timeseries.png")
+        print(f"profiles: error: {exc} (series in {out / 'timeseries.csv'})", file=sys.stderr)
+        return 2
     except (RuntimeError, ValueError, FileNotFoundError, KeyError) as exc:
         print(f"profiles: error: {exc}", file=sys.stderr)
         return 2

@@ -4,11 +4,13 @@ Method (per series ``y(t)``):
 
 1. smooth with a trailing moving average over ``window`` samples;
 2. reference level = mean of the raw series over its last ``tail`` fraction;
-3. tolerance band = ``max(rel_tol * |ref|, nsigma * std(smoothed tail))``;
+3. tolerance band = ``max(rel_tol * |ref|, nsigma * sigma / sqrt(window))``, sigma the scatter
+   of the tail about a straight-line fit (the noise, without any trend);
 4. the series is steady from the first sample after which the smoothed series stays inside the
    band up to the end;
-5. the tail must not drift: a straight-line fit over the tail may change by at most the band
-   over the tail's duration, else the series is reported as *not steady*.
+5. the tail must not drift: if a straight-line fit over the tail changes by more than the band
+   over the tail's duration, and its slope is significant (> nsigma standard errors), the
+   series is reported as *not steady*.
 
 The steady time of several series is the latest of theirs (:func:`detect_many`).
 """
@@ -55,14 +57,22 @@ def detect_steady(t: np.ndarray, y: np.ndarray, rel_tol: float = 0.05, window: i
     window = max(1, min(window, y.size // 3))
     ntail = max(3, int(round(tail * y.size)))
     ys = moving_average(y, window)
-    ref = float(np.mean(y[-ntail:]))
-    band = max(rel_tol * abs(ref), nsigma * float(np.std(ys[-ntail:])), 1e-300)
-    tt = t[-ntail:]
-    slope = np.polyfit(tt - tt.mean(), y[-ntail:], 1)[0] if np.ptp(tt) > 0 else 0.0
-    drift = float(abs(slope) * np.ptp(tt))
+    yt, tt = y[-ntail:], t[-ntail:]
+    ref = float(np.mean(yt))
+    drift, significant, noise = 0.0, False, float(np.std(yt))
+    if np.ptp(tt) > 0:
+        x = tt - tt.mean()
+        slope = float(np.sum(x * (yt - ref)) / np.sum(x * x))
+        resid = yt - ref - slope * x
+        noise = float(np.sqrt(np.sum(resid ** 2) / max(ntail - 2, 1)))
+        se = noise / float(np.sqrt(np.sum(x * x)))
+        drift = abs(slope) * float(np.ptp(tt))
+        significant = abs(slope) > nsigma * se      # a trend, not the noise of the fit
+    # the smoothed series fluctuates by noise/sqrt(window) about a steady level
+    band = max(rel_tol * abs(ref), nsigma * noise / np.sqrt(window), 1e-300)
     outside = np.nonzero(np.abs(ys - ref) > band)[0]
     first = 0 if outside.size == 0 else int(outside[-1]) + 1
-    if drift > band or first >= y.size - ntail // 2:
+    if (drift > band and significant) or first >= y.size - ntail // 2:
         return SteadyResult(None, ref, band, drift, name)
     # the moving average lags by about half a window: report the start of the window
     start = max(0, first - (window - 1))

@@ -1,6 +1,9 @@
 """End to end: a synthetic chute run (filling, then steady) through scripts.profiles."""
 
 import json
+import shutil
+import subprocess
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -94,3 +97,24 @@ def test_fixed_start_single_pass_and_errors(chute_dump, tmp_path, capsys):
     write_dump(short, list(chute_frames())[:15])
     assert P.main([str(short), "--dt", str(DT), "--out", str(tmp_path / "o"), "--quiet"]) == 2
     assert "no steady state detected" in capsys.readouterr().err
+
+
+CHUTE_IN = (Path(__file__).parent / "pp_chute.in")
+
+
+@pytest.mark.skipif(shutil.which("liggghts") is None, reason="liggghts not installed")
+def test_real_liggghts_chute(tmp_path):
+    """A small inclined LIGGGHTS chute (25 deg, d = 2 mm, 3000 particles/s inserted at 0.4 m/s):
+    steady state detected after the filling, and the averaged volume flux q = [u] * volume per
+    length gives back the inserted mass flux."""
+    (tmp_path / "in.chute").write_text(CHUTE_IN.read_text())
+    r = subprocess.run(["liggghts", "-in", "in.chute", "-log", "log", "-screen", "screen"],
+                       cwd=tmp_path, timeout=120, capture_output=True)
+    assert r.returncode == 0, (tmp_path / "screen").read_text()[-2000:]
+    res = P.compute_profiles(str(tmp_path / "dump.chute"),
+                             P.ProfileConfig(dt=2e-5, angle=25.0, progress=False))
+    assert 0.2 < res.t_steady < 0.5
+    rho, vp = 2500.0, 4 / 3 * np.pi * 1e-3 ** 3
+    q = res.profile["q"][10:]                       # downstream of the insertion region
+    assert np.nanmean(q) * rho == pytest.approx(3000 * rho * vp, rel=0.03)
+    assert np.all(res.profile["Fr"][10:] > 1)       # a fast supercritical chute flow
