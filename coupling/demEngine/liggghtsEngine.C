@@ -37,7 +37,7 @@ namespace
 Foam::liggghtsEngine::liggghtsEngine
 (
     const couplingControl& control,
-    const Time& runTime
+    const fvMesh& mesh
 )
 :
     lmp_(nullptr),
@@ -49,6 +49,7 @@ Foam::liggghtsEngine::liggghtsEngine
     x_(nullptr), v_(nullptr), radius_(nullptr), density_(nullptr),
     tag_(nullptr), force_(nullptr)
 {
+    const Time& runTime = mesh.time();
     const fileName input = runTime.globalPath()/inputFile_;
     if (!isFile(input))
     {
@@ -73,7 +74,7 @@ Foam::liggghtsEngine::liggghtsEngine
 
     insideDem = true;
     lammps_open(5, args, comm_, &lmp_);
-    defineVariables(control, runTime);
+    defineVariables(control, mesh);
     Info<< "DEM: reading LIGGGHTS input " << inputFile_
         << " (screen output in " << screenFile_ << ")" << endl;
     lammps_file(lmp_, const_cast<char*>(input.c_str()));
@@ -118,9 +119,10 @@ Foam::liggghtsEngine::~liggghtsEngine()
 void Foam::liggghtsEngine::defineVariables
 (
     const couplingControl& control,
-    const Time& runTime
+    const fvMesh& mesh
 )
 {
+    const Time& runTime = mesh.time();
     auto define = [this](const word& name, const scalar value)
     {
         OStringStream os;
@@ -153,6 +155,47 @@ void Foam::liggghtsEngine::defineVariables
     define("g_x", gDir.x());
     define("g_y", gDir.y());
     define("g_z", gDir.z());
+
+    // The fluid mesh's box: the DEM domain and walls are built from it
+    const boundBox& bb = mesh.bounds();
+    define("mesh_xmin", bb.min().x());
+    define("mesh_ymin", bb.min().y());
+    define("mesh_zmin", bb.min().z());
+    define("mesh_xmax", bb.max().x());
+    define("mesh_ymax", bb.max().y());
+    define("mesh_zmax", bb.max().z());
+
+    // The processor grid of a simple/hierarchical decomposition, so that
+    // 'processors ${procs_x} ${procs_y} ${procs_z}' cuts where OpenFOAM cuts
+    Vector<label> grid(1, 1, 1);
+    bool known = !Pstream::parRun();
+    if (Pstream::parRun())
+    {
+        IOdictionary decomp
+        (
+            IOobject
+            (
+                "decomposeParDict", runTime.system(), runTime,
+                IOobject::READ_IF_PRESENT, IOobject::NO_WRITE, false
+            )
+        );
+        const word method(decomp.getOrDefault<word>("method", "none"));
+        const dictionary* coeffs = decomp.findDict("coeffs");
+        if (!coeffs) coeffs = decomp.findDict(method + "Coeffs");
+        if ((method == "simple" || method == "hierarchical") && coeffs)
+        {
+            grid = coeffs->get<Vector<label>>("n");
+            known = (grid.x()*grid.y()*grid.z() == Pstream::nProcs());
+        }
+    }
+    for (direction c = 0; c < 3; ++c)
+    {
+        command
+        (
+            "variable procs_" + word(vector::componentNames[c]) + " string "
+          + (known ? Foam::name(grid[c]) : word("*"))
+        );
+    }
 
     // Scene parameters shared with the DEM input (particle size, density...)
     const dictionary* varsPtr = control.demDict().findDict("variables");

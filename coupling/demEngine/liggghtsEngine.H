@@ -3,8 +3,9 @@
 
     One LIGGGHTS instance in this process, opened through LIGGGHTS's library
     interface (library.h) on a duplicate of the solver's MPI communicator.
-    It defines the LIGGGHTS variables that come from the case dictionaries
-    (time step, coupling interval, fluid properties, gravity, dem.variables)
+    It defines the LIGGGHTS variables that come from the case (dt_dem,
+    couple_every, rho_f, nu_f, g_mag/g_x/g_y/g_z, the mesh box mesh_xmin ...
+    mesh_zmax, the processor grid procs_x/y/z, and every dem.variables entry)
     before it reads the input, so that no parameter is typed twice, and gives
     access to this rank's own atoms (the scalable owned-atoms path) and the
     writable per-atom force array of fix couple/cfd/force.
@@ -38,11 +39,11 @@ class liggghtsEngine
     int* tag_;
     double** force_;
 
-    void defineVariables(const couplingControl& control, const Time& runTime);
+    void defineVariables(const couplingControl& control, const fvMesh& mesh);
 
 public:
 
-    liggghtsEngine(const couplingControl& control, const Time& runTime);
+    liggghtsEngine(const couplingControl& control, const fvMesh& mesh);
     ~liggghtsEngine();
 
     liggghtsEngine(const liggghtsEngine&) = delete;

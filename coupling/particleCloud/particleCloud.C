@@ -11,7 +11,7 @@ Foam::particleCloud::particleCloud
     mesh_(mesh),
     control_(control),
     g_(Zero),
-    engine_(control, mesh.time()),
+    engine_(control, mesh),
     locate_(locateModel::New(control, mesh)),
     voidFraction_(voidFractionModel::New(control, mesh, locate_())),
     forces_(),
@@ -331,6 +331,7 @@ Foam::label Foam::particleCloud::nParticles() const
 void Foam::particleCloud::report() const
 {
     Info<< "Coupling: particles " << nParticles()
+        << " of DEM atoms " << engine_.nGlobal()
         << " (misfits routed " << nMisfits_ << ")"
         << ", volume error " << volumeError_
         << ", momentum error " << mag(momentumError_)

@@ -14,6 +14,11 @@ Foam::locateModel::locateModel(const dictionary& dict, const fvMesh& mesh)
 {
     // A small margin: points on the boundary must pass the box test
     localBox_.inflate(1e-9);
+
+    // findCell needs the tet base points, whose first construction is a
+    // collective operation: build them now on every rank, so that a later
+    // search on one rank alone cannot deadlock
+    (void)mesh.tetBasePtIs();
 }
 
 

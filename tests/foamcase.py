@@ -1,0 +1,67 @@
+"""Helpers the tests use to run the real tools: the project environment,
+copies of case folders, OpenFOAM's foamDictionary for edits, and the numbers
+libcoupling prints in its log."""
+from __future__ import annotations
+
+import os
+import re
+import shutil
+import subprocess
+from pathlib import Path
+
+PROJECT = Path(__file__).resolve().parents[1]
+CASES = PROJECT / "cases"
+
+_ENV: dict[str, str] | None = None
+
+
+def project_env() -> dict[str, str]:
+    """The environment of `. etc/bashrc` (OpenFOAM, LIGGGHTS, MPI, project)."""
+    global _ENV
+    if _ENV is None:
+        out = subprocess.run(
+            ["bash", "-c", f". '{PROJECT}/etc/bashrc' && env -0"],
+            check=True, capture_output=True,
+        ).stdout.decode()
+        _ENV = dict(kv.split("=", 1) for kv in out.split("\0") if "=" in kv)
+        if not _ENV.get("WM_PROJECT_DIR"):
+            raise RuntimeError("etc/bashrc set no WM_PROJECT_DIR: run bin/setup")
+    return dict(_ENV)
+
+
+def run(cmd: list[str] | str, cwd: Path, timeout: float = 600,
+        check: bool = True) -> subprocess.CompletedProcess:
+    """Run a command in the project environment; output captured as text."""
+    proc = subprocess.run(
+        cmd, cwd=cwd, env=project_env(), shell=isinstance(cmd, str),
+        capture_output=True, text=True, timeout=timeout,
+    )
+    if check and proc.returncode != 0:
+        raise AssertionError(
+            f"{cmd} failed in {cwd} (exit {proc.returncode}):\n"
+            f"{proc.stdout[-3000:]}\n{proc.stderr[-3000:]}")
+    return proc
+
+
+def copy_case(name: str, dest: Path) -> Path:
+    """Copy cases/<name> (sources only) to dest/<basename>."""
+    src = CASES / name
+    target = dest / Path(name).name
+    shutil.copytree(src, target, ignore=shutil.ignore_patterns(
+        "log.*", "processor*", "[1-9]*", "0.[0-9]*", "polyMesh", "out"))
+    return target
+
+
+def set_entry(case: Path, file: str, entry: str, value: object) -> None:
+    """Set one dictionary entry with OpenFOAM's own foamDictionary."""
+    run(["foamDictionary", "-entry", entry, "-set", str(value), file], cwd=case)
+
+
+def log_numbers(text: str, key: str) -> list[float]:
+    """Every number printed after `key` in a log (e.g. 'volume error')."""
+    pat = re.escape(key) + r"\s+([-+0-9.eE]+)"
+    return [float(m) for m in re.findall(pat, text)]
+
+
+def n_cpus() -> int:
+    return os.cpu_count() or 1
