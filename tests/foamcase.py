@@ -65,3 +65,17 @@ def log_numbers(text: str, key: str) -> list[float]:
 
 def n_cpus() -> int:
     return os.cpu_count() or 1
+
+
+def set_macros(case: Path, file: str, values: dict[str, object]) -> None:
+    """Set top-level `name value;` entries that other entries use as $name.
+
+    foamDictionary writes a file back with its macros expanded, which would
+    freeze them; these entries are rewritten in place instead."""
+    path = case / file
+    text = path.read_text()
+    for name, value in values.items():
+        text, n = re.subn(rf"(?m)^{re.escape(name)}\s+[^;]*;", f"{name} {value};", text)
+        if n != 1:
+            raise KeyError(f"{path}: no single top-level entry '{name}'")
+    path.write_text(text)

@@ -1,0 +1,86 @@
+"""A single sphere settling in liquid at rest (cases/verification/settlingSphere,
+one-way, prescribed quiescent fluid) against the Schiller-Naumann ODE
+    m dv/dt = (m - rho_f V) g - 3 pi mu d (1 + 0.15 Re^0.687) v,
+integrated here independently (RK4). Terminal velocity within 1 %, the whole
+velocity history within 2 % of u_t, serial and on 2 ranks (the sphere falls
+across the processor boundary)."""
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+
+from foamcase import copy_case, log_numbers, run, set_entry, set_macros
+
+G = 9.81
+
+# name, d [m], rho_p, rho_f, nu, column height H, end time, DEM dt, steps per coupling,
+# expected u_t from the issue (None: from the ODE only), ranks
+TABLE = [
+    ("100um-gas", 1e-4, 3000.0, 10.0, 1e-5, 0.03, 0.1, 1e-5, 10, None, 1),
+    ("1mm-glass-water", 1e-3, 2500.0, 1000.0, 1e-6, 0.04, 0.15, 1e-5, 20, 0.146, 1),
+    ("1mm-glass-water-2ranks", 1e-3, 2500.0, 1000.0, 1e-6, 0.04, 0.15, 1e-5, 20, 0.146, 2),
+]
+TOL_TERMINAL = 0.01
+TOL_HISTORY = 0.02
+
+
+def schiller_naumann_ode(d, rho_p, rho_f, nu, t_end, n=200_000):
+    """Velocity history v(t) (positive downwards) and the terminal velocity."""
+    V = math.pi / 6 * d**3
+    m = rho_p * V
+    mu = rho_f * nu
+
+    def acc(v):
+        re = abs(v) * d / nu
+        drag = 3 * math.pi * mu * d * (1 + 0.15 * re**0.687) * v
+        return ((m - rho_f * V) * G - drag) / m
+
+    dt = t_end / n
+    t = np.linspace(0, t_end, n + 1)
+    v = np.zeros(n + 1)
+    for i in range(n):
+        k1 = acc(v[i]); k2 = acc(v[i] + 0.5 * dt * k1)
+        k3 = acc(v[i] + 0.5 * dt * k2); k4 = acc(v[i] + dt * k3)
+        v[i + 1] = v[i] + dt / 6 * (k1 + 2 * k2 + 2 * k3 + k4)
+    # terminal: bisection on the force balance
+    lo, hi = 0.0, 100.0
+    for _ in range(200):
+        mid = 0.5 * (lo + hi)
+        lo, hi = (mid, hi) if acc(mid) > 0 else (lo, mid)
+    return t, v, 0.5 * (lo + hi)
+
+
+@pytest.mark.parametrize("row", TABLE, ids=[r[0] for r in TABLE])
+def test_settling_velocity(tmp_path, row):
+    name, d, rho_p, rho_f, nu, H, t_end, dt_dem, steps, ut_expected, ranks = row
+    case = copy_case("verification/settlingSphere", tmp_path)
+    cp = "constant/couplingProperties"
+    set_entry(case, cp, "dem/variables/dp", d)
+    set_entry(case, cp, "dem/variables/rhop", rho_p)
+    set_entry(case, cp, "dem/timeStep", dt_dem)
+    set_entry(case, cp, "dem/stepsPerCoupling", steps)
+    set_entry(case, "constant/transportProperties", "rho", rho_f)
+    set_entry(case, "constant/transportProperties", "nu", nu)
+    set_macros(case, "system/blockMeshDict", {"H": H})
+    set_entry(case, "system/controlDict", "endTime", t_end)
+    set_entry(case, "system/controlDict", "deltaT", dt_dem * steps)
+    set_entry(case, "system/controlDict", "writeInterval", t_end)
+    run(["./Allrun"] + (["parallel"] if ranks > 1 else []), cwd=case)
+
+    log = (case / "log.vansDemFoam").read_text()
+    assert log_numbers(log, "of DEM atoms")[-1] == 1, "the sphere left the mesh"
+    data = np.loadtxt(case / "dem/out/particle.txt")
+    t_sim, v_sim = data[:, 0], -data[:, 1]
+
+    t, v, ut = schiller_naumann_ode(d, rho_p, rho_f, nu, t_end)
+    if ut_expected is not None:
+        assert ut == pytest.approx(ut_expected, rel=0.01), "ODE reference drifted"
+
+    terminal_err = abs(v_sim[-1] - ut) / ut
+    history_err = np.max(np.abs(v_sim - np.interp(t_sim, t, v))) / ut
+    print(f"{name}: u_t sim {v_sim[-1]:.6f} ODE {ut:.6f} m/s, terminal error "
+          f"{terminal_err:.2e}, history error {history_err:.2e}")
+    assert terminal_err < TOL_TERMINAL
+    assert history_err < TOL_HISTORY
