@@ -1,5 +1,7 @@
 #include "liggghtsEngine.H"
 #include "library.h"
+#include "lammps.h"
+#include "modify.h"
 #include <cstdlib>
 #include <fstream>
 #include <deque>
@@ -66,7 +68,6 @@ Foam::liggghtsEngine::liggghtsEngine
     MPI_Comm_dup(MPI_COMM_WORLD, &comm_);
 
     screenFileName = screenFile_;
-    std::atexit(reportDemExit);
 
     std::string a0("liggghts"), a1("-screen"), a2(screenFile_),
         a3("-log"), a4(screenFile_ + ".full");
@@ -74,9 +75,14 @@ Foam::liggghtsEngine::liggghtsEngine
 
     insideDem = true;
     lammps_open(5, args, comm_, &lmp_);
+    // Registered after MPI and LIGGGHTS are up, so that it runs before
+    // their own exit handlers
+    std::atexit(reportDemExit);
+    insideDem = false;
     defineVariables(control, mesh);
     Info<< "DEM: reading LIGGGHTS input " << inputFile_
         << " (screen output in " << screenFile_ << ")" << endl;
+    insideDem = true;
     lammps_file(lmp_, const_cast<char*>(input.c_str()));
     insideDem = false;
 
@@ -90,13 +96,35 @@ Foam::liggghtsEngine::liggghtsEngine
             << " (write 'timestep ${dt_dem}' there)" << exit(FatalIOError);
     }
 
+    // The coupling fixes are libcoupling's: couple_every comes from the
+    // coupling interval, so the two sides cannot disagree
+    LAMMPS_NS::Modify* modify = static_cast<LAMMPS_NS::LAMMPS*>(lmp_)->modify;
+    if
+    (
+        modify->n_fixes_style_strict("couple/cfd")
+      + modify->n_fixes_style("couple/cfd/force") > 0
+    )
+    {
+        FatalIOErrorInFunction(control.demDict())
+            << "the LIGGGHTS input " << inputFile_ << " defines a couple/cfd"
+            << " fix itself: remove it; libcoupling adds 'couple/cfd"
+            << " couple_every " << control.demStepsPerCoupling()
+            << " mpi' and 'couple/cfd/force'" << exit(FatalIOError);
+    }
+    command
+    (
+        "fix cfdCoupling all couple/cfd couple_every "
+      + std::to_string(control.demStepsPerCoupling()) + " mpi"
+    );
+    command("fix cfdForce all couple/cfd/force");
+
     // LIGGGHTS needs one run before its coupling arrays exist
     run(0);
     if (!force_)
     {
         FatalIOErrorInFunction(control.demDict())
-            << "the LIGGGHTS input " << inputFile_ << " defines no"
-            << " 'fix ... couple/cfd/force' (per-atom array 'dragforce')"
+            << "LIGGGHTS created no per-atom array 'dragforce' for"
+            << " fix couple/cfd/force (input " << inputFile_ << ")"
             << exit(FatalIOError);
     }
 }

@@ -1,0 +1,25 @@
+"""The coupled chain end to end (cases/smokeBox): the solver opens LIGGGHTS in
+its own process, advances a few coupling intervals and reads every particle
+back, serial and on 2 MPI ranks; what the particles gain the fluid loses."""
+from __future__ import annotations
+
+import pytest
+
+from foamcase import copy_case, log_numbers, run
+
+
+@pytest.mark.parametrize("ranks", [1, 2])
+def test_smoke_coupled_chain(tmp_path, ranks):
+    case = copy_case("smokeBox", tmp_path)
+    out = run(["./Allrun"] + (["parallel"] if ranks > 1 else []), cwd=case).stdout
+    assert "results in" in out
+    log = (case / "log.vansDemFoam").read_text()
+    held = log_numbers(log, "Coupling: particles")
+    atoms = log_numbers(log, "of DEM atoms")
+    assert len(held) == 10, "one coupling step per CFD step expected"
+    # every DEM atom was located in exactly one cell of one rank
+    assert held[-1] == atoms[-1] and 250 <= atoms[-1] <= 300
+    assert max(log_numbers(log, "volume error")) < 1e-12
+    assert max(log_numbers(log, "momentum error")) < 1e-12
+    assert (case / "dem/out/dump.500.liggghts").is_file()
+    assert "End" in log

@@ -1,0 +1,70 @@
+"""Bad input ends with a clear message and a non-zero exit, never a crash or
+silent garbage. One table: the edit made to a copy of the settling case and
+the words the error must contain."""
+from __future__ import annotations
+
+import pytest
+
+from foamcase import copy_case, run, set_entry
+
+CP = "constant/couplingProperties"
+
+# id, edits [(file, entry, value) or (file, "text", (old, new))], expected fragments
+TABLE = [
+    ("unknown-voidFractionModel", [(CP, "voidFractionModel", "nonsense")],
+     ["Unknown voidFractionModel", "nonsense", "divided", "bigParticle", "centre"]),
+    ("unknown-locateModel", [(CP, "locateModel", "nonsense")],
+     ["Unknown locateModel", "cachedWalk", "meshSearch"]),
+    ("unknown-force", [(CP, "forceModels/drag/type", "nonsense")],
+     ["Unknown type", "SchillerNaumann", "GidaspowErgunWenYu", "archimedes"]),
+    ("unknown-mode", [(CP, "mode", "nonsense")], ["nonsense", "coupled", "prescribedFluid"]),
+    ("missing-floor", [(CP, "voidFractionFloor", None)],
+     ["voidFractionFloor", "couplingProperties"]),
+    ("missing-dem-timeStep", [(CP, "dem/timeStep", None)], ["timeStep", "couplingProperties"]),
+    ("floor-above-1", [(CP, "voidFractionFloor", 1.5)], ["voidFractionFloor", "(0, 1)"]),
+    ("floor-zero", [(CP, "voidFractionFloor", 0)], ["voidFractionFloor", "(0, 1)"]),
+    ("cfd-step-longer-than-coupling", [("system/controlDict", "deltaT", 5e-4)],
+     ["coupling interval", "deltaT", "not a whole multiple"]),
+    ("dem-timestep-typed-twice", [("dem/in.liggghts", "text", ("timestep        ${dt_dem}", "timestep 1e-6"))],
+     ["differs from the LIGGGHTS time step", "dt_dem"]),
+    ("input-defines-coupling-fix", [("dem/in.liggghts", "text", ("fix integr", "fix mine all couple/cfd couple_every 10 mpi\nfix integr"))],
+     ["defines a couple/cfd fix itself"]),
+    ("missing-dem-input", [(CP, "dem/input", '"dem/none.liggghts"')], ["none.liggghts", "not found"]),
+    ("negative-diameter", [(CP, "dem/variables/dp", -0.001)], ["LIGGGHTS stopped the run"]),
+    ("zero-density", [(CP, "dem/variables/rhop", 0)], ["LIGGGHTS stopped the run"]),
+    ("particle-outside-mesh",
+     [("dem/in.liggghts", "text", ("${mesh_zmax} units box\ncreate_box", "$(v_mesh_zmax+0.01) units box\ncreate_box")),
+      ("dem/in.liggghts", "text", ("$(v_mesh_zmax-2*v_dp) units box", "$(v_mesh_zmax+0.005) units box"))],
+     ["outside the fluid mesh", "ignoreOutsideParticles"]),
+    ("bad-radiusFactor", [(CP, "voidFractionModel", "bigParticle"), (CP, "radiusFactor", -1)],
+     ["radiusFactor", "positive"]),
+]
+
+
+def apply(case, edits):
+    for file, entry, value in edits:
+        path = case / file
+        if entry == "text":
+            old, new = value
+            text = path.read_text()
+            assert old in text, f"{file} no longer holds {old!r}"
+            path.write_text(text.replace(old, new))
+        elif value is None:
+            run(["foamDictionary", "-entry", entry, "-remove", file], cwd=case)
+        else:
+            set_entry(case, file, entry, value)
+
+
+@pytest.mark.parametrize("row", TABLE, ids=[r[0] for r in TABLE])
+def test_bad_input_is_a_clear_error(tmp_path, row):
+    _, edits, fragments = row
+    case = copy_case("verification/settlingSphere", tmp_path)
+    (case / "dem/out").mkdir(parents=True, exist_ok=True)
+    run(["blockMesh"], cwd=case)
+    apply(case, edits)
+    proc = run(["vansDemFoam"], cwd=case, check=False, timeout=120)
+    text = proc.stdout + proc.stderr
+    assert proc.returncode != 0, text[-2000:]
+    assert proc.returncode not in (-11, 139), "segfault"
+    for f in fragments:
+        assert f in text, f"missing {f!r} in:\n{text[-2500:]}"
