@@ -8,9 +8,14 @@ import pytest
 from foamcase import copy_case, log_numbers, run
 
 
-@pytest.mark.parametrize("ranks", [1, 2])
-def test_smoke_coupled_chain(tmp_path, ranks):
+# ranks, DEM processor grid (None: aligned with OpenFOAM's; "2 1 1": crossed,
+# so that about half the particles are routed to the other rank every step)
+@pytest.mark.parametrize("ranks,grid", [(1, None), (2, None), (2, "2 1 1")])
+def test_smoke_coupled_chain(tmp_path, ranks, grid):
     case = copy_case("smokeBox", tmp_path)
+    if grid:
+        dem = case / "dem/in.liggghts"
+        dem.write_text(dem.read_text().replace("${procs_x} ${procs_y} ${procs_z}", grid))
     out = run(["./Allrun"] + (["parallel"] if ranks > 1 else []), cwd=case).stdout
     assert "results in" in out
     log = (case / "log.vansDemFoam").read_text()
@@ -22,4 +27,7 @@ def test_smoke_coupled_chain(tmp_path, ranks):
     assert max(log_numbers(log, "volume error")) < 1e-12
     assert max(log_numbers(log, "momentum error")) < 1e-12
     assert (case / "dem/out/dump.500.liggghts").is_file()
+    misfits = log_numbers(log, "misfits routed")
+    if grid:
+        assert min(misfits[1:]) > 0.2 * atoms[-1]
     assert "End" in log

@@ -16,11 +16,15 @@ from foamcase import copy_case, log_numbers, run, set_entry, set_macros
 G = 9.81
 
 # name, d [m], rho_p, rho_f, nu, column height H, end time, DEM dt, steps per coupling,
-# expected u_t from the issue (None: from the ODE only), ranks
+# expected u_t from the issue (None: from the ODE only), ranks, DEM processor grid
+# (None: the one OpenFOAM uses; "2 1 1": cut across the other axis, so that the
+# sphere sits in cells of the rank that does not own it and its force travels back)
 TABLE = [
-    ("100um-gas", 1e-4, 3000.0, 10.0, 1e-5, 0.03, 0.1, 1e-5, 10, None, 1),
-    ("1mm-glass-water", 1e-3, 2500.0, 1000.0, 1e-6, 0.04, 0.15, 1e-5, 20, 0.146, 1),
-    ("1mm-glass-water-2ranks", 1e-3, 2500.0, 1000.0, 1e-6, 0.04, 0.15, 1e-5, 20, 0.146, 2),
+    ("100um-gas", 1e-4, 3000.0, 10.0, 1e-5, 0.03, 0.1, 1e-5, 10, None, 1, None),
+    ("1mm-glass-water", 1e-3, 2500.0, 1000.0, 1e-6, 0.04, 0.15, 1e-5, 20, 0.146, 1, None),
+    ("1mm-glass-water-2ranks", 1e-3, 2500.0, 1000.0, 1e-6, 0.04, 0.15, 1e-5, 20, 0.146, 2, None),
+    ("1mm-glass-water-2ranks-misaligned", 1e-3, 2500.0, 1000.0, 1e-6, 0.04, 0.15, 1e-5, 20,
+     0.146, 2, "2 1 1"),
 ]
 TOL_TERMINAL = 0.01
 TOL_HISTORY = 0.02
@@ -54,8 +58,11 @@ def schiller_naumann_ode(d, rho_p, rho_f, nu, t_end, n=200_000):
 
 @pytest.mark.parametrize("row", TABLE, ids=[r[0] for r in TABLE])
 def test_settling_velocity(tmp_path, row):
-    name, d, rho_p, rho_f, nu, H, t_end, dt_dem, steps, ut_expected, ranks = row
+    name, d, rho_p, rho_f, nu, H, t_end, dt_dem, steps, ut_expected, ranks, grid = row
     case = copy_case("verification/settlingSphere", tmp_path)
+    if grid:
+        dem = case / "dem/in.liggghts"
+        dem.write_text(dem.read_text().replace("${procs_x} ${procs_y} ${procs_z}", grid))
     cp = "constant/couplingProperties"
     set_entry(case, cp, "dem/variables/dp", d)
     set_entry(case, cp, "dem/variables/rhop", rho_p)
@@ -71,6 +78,9 @@ def test_settling_velocity(tmp_path, row):
 
     log = (case / "log.vansDemFoam").read_text()
     assert log_numbers(log, "of DEM atoms")[-1] == 1, "the sphere left the mesh"
+    assert log_numbers(log, "Coupling: particles")[-1] == 1
+    if grid:
+        assert max(log_numbers(log, "misfits routed")) == 1, "the exchange was not exercised"
     data = np.loadtxt(case / "dem/out/particle.txt")
     t_sim, v_sim = data[:, 0], -data[:, 1]
 

@@ -1,0 +1,44 @@
+"""bin/setup: a second run is a no-op in well under 15 s; a step that fails
+says what failed and how to retry, and leaves no stamp that a later run
+would trust."""
+from __future__ import annotations
+
+import os
+import shutil
+import subprocess
+import time
+
+from foamcase import PROJECT
+
+
+def test_second_run_is_a_quick_noop():
+    t0 = time.monotonic()
+    proc = subprocess.run([PROJECT / "bin/setup", "--no-build"], capture_output=True,
+                          text=True, timeout=120)
+    elapsed = time.monotonic() - t0
+    assert proc.returncode == 0, proc.stderr
+    for step in ["Debian packages", "OpenFOAM v1912 source", "wmake and lnInclude",
+                 "scotchDecomp", "Python environment"]:
+        assert f"{step}: present" in proc.stdout
+    assert elapsed < 15, f"no-op set-up took {elapsed:.1f} s"
+
+
+def test_failed_step_is_reported_and_not_trusted(tmp_path):
+    """A project copy whose Python step cannot reach a package index."""
+    copy = tmp_path / "project"
+    (copy / "build/stamps").mkdir(parents=True)
+    shutil.copytree(PROJECT / "bin", copy / "bin")
+    shutil.copytree(PROJECT / "etc", copy / "etc")
+    (copy / "build/OpenFOAM-v1912").symlink_to(PROJECT / "build/OpenFOAM-v1912")
+    for stamp in (PROJECT / "build/stamps").iterdir():
+        if not stamp.name.startswith("python-"):
+            shutil.copy(stamp, copy / "build/stamps")
+    env = dict(os.environ, PIP_INDEX_URL="http://127.0.0.1:9/simple", PIP_RETRIES="0",
+               PIP_TIMEOUT="2", PIP_CONFIG_FILE="/dev/null")
+    for attempt in range(2):
+        proc = subprocess.run([copy / "bin/setup", "--no-build"], capture_output=True,
+                              text=True, env=env, timeout=300)
+        assert proc.returncode != 0
+        assert "FAILED: Python environment" in proc.stderr
+        assert "rerun" in proc.stderr
+        assert not list((copy / "build/stamps").glob("python-*")), "failed step was stamped"
