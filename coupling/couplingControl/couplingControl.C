@@ -6,6 +6,7 @@ Foam::couplingControl::couplingModeNames
     { couplingMode::coupled, "coupled" },
     { couplingMode::frozenParticles, "frozenParticles" },
     { couplingMode::prescribedFluid, "prescribedFluid" },
+    { couplingMode::dry, "dry" },
 });
 
 const Foam::Enum<Foam::couplingControl::formulationType>

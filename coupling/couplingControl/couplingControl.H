@@ -29,7 +29,8 @@ public:
     {
         coupled,            //!< two-way: DEM advances, fluid solved
         frozenParticles,    //!< particles fixed in place, fluid solved
-        prescribedFluid     //!< fluid field given, particles feel it (one-way)
+        prescribedFluid,    //!< fluid field given, particles feel it (one-way)
+        dry                 //!< DEM alone: no fluid, no coupling work at all
     };
 
     //- Momentum-equation formulation (Zhou et al. 2010)
@@ -61,7 +62,12 @@ public:
 
     couplingMode mode() const { return mode_; }
     formulationType formulation() const { return formulation_; }
-    bool solveFluid() const { return mode_ != couplingMode::prescribedFluid; }
+    bool solveFluid() const
+    {
+        return mode_ == couplingMode::coupled
+            || mode_ == couplingMode::frozenParticles;
+    }
+    bool dry() const { return mode_ == couplingMode::dry; }
     bool moveParticles() const { return mode_ != couplingMode::frozenParticles; }
 
     scalar voidFractionFloor() const { return voidFractionFloor_; }

@@ -99,6 +99,12 @@ Foam::liggghtsEngine::liggghtsEngine
     // The coupling fixes are libcoupling's: couple_every comes from the
     // coupling interval, so the two sides cannot disagree
     LAMMPS_NS::Modify* modify = static_cast<LAMMPS_NS::LAMMPS*>(lmp_)->modify;
+    if (control.dry())
+    {
+        // DEM alone: exactly the LIGGGHTS run of the input, nothing added
+        run(0);
+        return;
+    }
     if
     (
         modify->n_fixes_style_strict("couple/cfd")

@@ -298,6 +298,15 @@ void Foam::particleCloud::evolve
     volVectorField& fExplicit
 )
 {
+    // Dry: the DEM alone, as LIGGGHTS would run it by itself
+    if (control_.dry())
+    {
+        clockTime clock;
+        engine_.run(control_.demStepsPerCoupling());
+        timeDem_ = clock.elapsedTime();
+        return;
+    }
+
     // Frozen particles are gathered once; moving ones at every step
     if (control_.moveParticles() || !gathered_)
     {
@@ -330,6 +339,12 @@ Foam::label Foam::particleCloud::nParticles() const
 
 void Foam::particleCloud::report() const
 {
+    if (control_.dry())
+    {
+        Info<< "DEM: atoms " << engine_.nGlobal() << ", time DEM " << timeDem_
+            << " s" << nl;
+        return;
+    }
     Info<< "Coupling: particles " << nParticles()
         << " of DEM atoms " << engine_.nGlobal()
         << " (misfits routed " << nMisfits_ << ")"
