@@ -52,6 +52,9 @@ class Constriction(Sizing):
 
     #: give one of these; overriding one drops a preset's value of the other
     ALTERNATIVES: ClassVar[tuple[tuple[str, ...], ...]] = (("opening", "opening_to_particle"),)
+    #: the bridging scenes' coupled mode uses the big-particle void fraction (particles larger
+    #: than the cells, spread over the cells they cover): cells down to d_p/5 are allowed
+    MIN_CELL_TO_PARTICLE: ClassVar[float] = 0.2
 
     def __post_init__(self) -> None:
         super().__post_init__()

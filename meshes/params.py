@@ -9,7 +9,7 @@ from __future__ import annotations
 import dataclasses
 import math
 from dataclasses import dataclass
-from typing import Any
+from typing import Any, ClassVar
 
 
 def require(condition: bool, name: str, message: str) -> None:
@@ -41,18 +41,25 @@ class Sizing:
     ``floor(length / h)`` divisions (at least one), so cells are never smaller than ``h`` in the
     structured directions: with ``cell_to_particle = 2.5`` a cell holds about
     ``0.55 * 2.5**3 / (pi/6) ~ 16`` particles at a solid fraction of 0.55, the O(10) of the chute
-    paper. ``cell_to_particle`` below 1 is refused: a cell smaller than a particle breaks the
-    volume-averaged model.
+    paper. ``cell_to_particle`` below ``MIN_CELL_TO_PARTICLE`` is refused: by default 1, since a
+    cell smaller than a particle breaks the volume-averaged model with point-like kernels; a
+    family meant for the big-particle void fraction (particles spread over the cells they cover,
+    so cells *smaller* than particles are the point) lowers it.
     """
 
     d_p: float = 1.0e-3
     cell_to_particle: float = 2.5
 
+    #: smallest accepted cell_to_particle (a class constant, not a parameter)
+    MIN_CELL_TO_PARTICLE: ClassVar[float] = 1.0
+
     def __post_init__(self) -> None:
         require_positive("d_p", self.d_p)
         require_positive("cell_to_particle", self.cell_to_particle)
-        require(self.cell_to_particle >= 1.0, "cell_to_particle",
-                f"must be >= 1 (cells smaller than a particle), got {self.cell_to_particle!r}")
+        lo = self.MIN_CELL_TO_PARTICLE
+        require(self.cell_to_particle >= lo, "cell_to_particle",
+                f"must be >= {lo:g} (cells this much smaller than a particle), got "
+                f"{self.cell_to_particle!r}")
 
     @property
     def cell_size(self) -> float:

@@ -27,6 +27,7 @@ BAD = [
     (Chute, dict(inclination=math.nan), "inclination"),
     (Chute, dict(d_p=-1e-3), "d_p"),
     (Chute, dict(cell_to_particle=0.5), "cell_to_particle"),
+    (Constriction, dict(cell_to_particle=0.1), "cell_to_particle"),  # below d_p/5
     (Constriction, dict(opening=0.003), "opening"),           # w < d_p = 4 mm
     (Constriction, dict(opening_to_particle=1.0), "opening"),  # w = d_p
     (Constriction, dict(opening=0.2), "opening"),             # w > W
@@ -79,3 +80,12 @@ def test_command_line_values():
         coerce(Chute, {"length": "long"})
     with pytest.raises(ValueError, match="^geometry: unknown name"):
         params("hopper")
+
+
+def test_constriction_allows_cells_smaller_than_particles():
+    """The big-particle void fraction needs cells smaller than the particles (bridging scenes);
+    the chute (point-particle kernels) still refuses them."""
+    c = Constriction(d_p=4e-3, cell_to_particle=0.5)
+    assert c.cell_size == pytest.approx(2e-3)
+    with pytest.raises(ValueError, match="^cell_to_particle"):
+        Chute(cell_to_particle=0.5)
