@@ -48,7 +48,7 @@ Foam::liggghtsEngine::liggghtsEngine
     screenFile_(control.demDict().getOrDefault<fileName>("screen", "log.liggghts")),
     firstRun_(true),
     nLocal_(0),
-    x_(nullptr), v_(nullptr), radius_(nullptr), density_(nullptr),
+    x_(nullptr), v_(nullptr), radius_(nullptr), density_(nullptr), rmass_(nullptr),
     tag_(nullptr), force_(nullptr)
 {
     const Time& runTime = mesh.time();
@@ -275,6 +275,7 @@ void Foam::liggghtsEngine::fetch()
     v_ = static_cast<double**>(atom("v"));
     radius_ = static_cast<double*>(atom("radius"));
     density_ = static_cast<double*>(atom("density"));
+    rmass_ = static_cast<double*>(atom("rmass"));
     tag_ = static_cast<int*>(atom("id"));
     force_ = static_cast<double**>
     (

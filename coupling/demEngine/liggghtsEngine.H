@@ -36,6 +36,7 @@ class liggghtsEngine
     double** v_;
     double* radius_;
     double* density_;
+    double* rmass_;
     int* tag_;
     double** force_;
 
@@ -66,6 +67,8 @@ public:
     const double* v(int i) const { return v_[i]; }
     double radius(int i) const { return radius_[i]; }
     double density(int i) const { return density_[i]; }
+    //- The mass LIGGGHTS integrates with (writable: apparent mass)
+    double& rmass(int i) { return rmass_[i]; }
     int tag(int i) const { return tag_[i]; }
     double* force(int i) { return force_[i]; }
 

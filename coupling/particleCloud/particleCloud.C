@@ -17,13 +17,16 @@ Foam::particleCloud::particleCloud
     forces_(),
     exchange_(locate_->localBox()),
     cellCache_(),
+    previousVelocity_(),
+    needs_(0),
+    apparentMass_(false),
     nOwnHeld_(0),
     gathered_(false),
     volumeError_(0),
     momentumError_(Zero),
     nFloored_(0),
     nMisfits_(0),
-    timeLocate_(0), timeForces_(0), timeDem_(0)
+    timeLocate_(0), timeForces_(0), timePairs_(0), timeDem_(0)
 {
     uniformDimensionedVectorField g
     (
@@ -47,6 +50,8 @@ Foam::particleCloud::particleCloud
                 << " must be a dictionary with a 'type'" << exit(FatalIOError);
         }
         forces_.append(forceModel::New(e.keyword(), e.dict(), control, g_));
+        needs_ |= forces_.last().needs();
+        apparentMass_ = apparentMass_ || forces_.last().type() == "addedMass";
     }
     if (forces_.empty())
     {
@@ -61,12 +66,18 @@ void Foam::particleCloud::gather(volScalarField& eps)
     const int n = engine_.nLocal();
 
     pointField x(n);
-    vectorField v(n);
+    vectorField v(n), a(n, Zero);
     scalarField d(n), rho(n);
+    Map<vector> newVelocity(2*n + 1);
+    const scalar dtc = control_.couplingInterval();
     for (int i = 0; i < n; ++i)
     {
         x[i] = point(engine_.x(i)[0], engine_.x(i)[1], engine_.x(i)[2]);
         v[i] = vector(engine_.v(i)[0], engine_.v(i)[1], engine_.v(i)[2]);
+        const label tag = engine_.tag(i);
+        const auto vOld = previousVelocity_.cfind(tag);
+        if (vOld.found()) a[i] = (v[i] - vOld.val())/dtc;
+        newVelocity.insert(tag, v[i]);
         d[i] = 2*engine_.radius(i);
         rho[i] = engine_.density(i);
         if (!(d[i] > 0) || !(rho[i] > 0))
@@ -93,6 +104,7 @@ void Foam::particleCloud::gather(volScalarField& eps)
         {
             held_.x.append(x[i]);
             held_.v.append(v[i]);
+            held_.a.append(a[i]);
             held_.d.append(d[i]);
             held_.rho.append(rho[i]);
             held_.cell.append(c);
@@ -105,11 +117,12 @@ void Foam::particleCloud::gather(volScalarField& eps)
         }
     }
     cellCache_.transfer(newCache);
+    previousVelocity_.transfer(newVelocity);
     nOwnHeld_ = heldOwnIndex_.size();
     nMisfits_ = returnReduce(misfits.size(), sumOp<label>());
 
     const labelList found =
-        exchange_.route(misfits, x, v, d, rho, locate_(), held_);
+        exchange_.route(misfits, x, v, a, d, rho, locate_(), held_);
 
     forAll(misfits, k)
     {
@@ -193,7 +206,26 @@ void Foam::particleCloud::computeForces
     const bool divideByEps =
         control_.formulation() == couplingControl::formulationType::B;
 
-    const volVectorField gradP(fvc::grad(p));
+    // Only the fields a selected model reads are computed
+    const volVectorField gradP
+    (
+        "gradP",
+        (needs_ & sampleGradP) ? fvc::grad(p)
+      : volVectorField::New("gradP", mesh_, dimensionedVector(p.dimensions()/dimLength, Zero))
+    );
+    const dimensionedScalar nu("nu", dimViscosity, control_.nuFluid());
+    const volVectorField divTau
+    (
+        "divTau",
+        (needs_ & sampleDivTau) ? fvc::laplacian(nu, U)
+      : volVectorField::New("divTau", mesh_, dimensionedVector(dimAcceleration, Zero))
+    );
+    const volVectorField DUDt
+    (
+        "DUDt",
+        (needs_ & sampleDUDt) ? fvc::ddt(U) + (U & fvc::grad(U))
+      : volVectorField::New("DUDt", mesh_, dimensionedVector(dimAcceleration, Zero))
+    );
     scalarField& K = Ksl.primitiveFieldRef();
     vectorField& KU = KslUs.primitiveFieldRef();
     vectorField& fE = fExplicit.primitiveFieldRef();
@@ -202,6 +234,7 @@ void Foam::particleCloud::computeForces
     fE = Zero;
 
     heldForce_.setSize(held_.x.size());
+    heldMass_.setSize(held_.x.size());
     vector sumParticle(Zero);
     forAll(held_.x, i)
     {
@@ -209,11 +242,14 @@ void Foam::particleCloud::computeForces
         // deposition below: what the particle gains the fluid loses)
         particleSample s;
         s.v = held_.v[i];
+        s.a = held_.a[i];
         s.d = held_.d[i];
         s.rho = held_.rho[i];
         s.V = constant::mathematical::pi/6*Foam::pow3(s.d);
         s.Uf = Zero;
         s.gradP = Zero;
+        s.divTau = Zero;
+        s.DUDt = Zero;
         s.eps = 0;
         for (label k = kernel_.begin(i); k < kernel_.end(i); ++k)
         {
@@ -221,6 +257,8 @@ void Foam::particleCloud::computeForces
             const scalar w = kernel_.weight(k);
             s.Uf += w*U[c];
             s.gradP += w*gradP[c];
+            s.divTau += w*divTau[c];
+            s.DUDt += w*DUDt[c];
             s.eps += w*eps[c];
         }
 
@@ -234,6 +272,7 @@ void Foam::particleCloud::computeForces
         if (divideByEps) f.beta /= s.eps;
 
         heldForce_[i] = f.beta*(s.Uf - s.v) + f.explicitForce;
+        heldMass_[i] = f.addedMass;
         // The part exchanged with the fluid (the pressure force of
         // formulation A is carried by the fluid's own -eps grad(p))
         sumParticle += f.beta*(s.Uf - s.v) - f.fluidReaction;
@@ -247,6 +286,18 @@ void Foam::particleCloud::computeForces
             fE[c] += w*f.fluidReaction;
         }
     }
+    timeForces_ = clock.timeIncrement();
+
+    // Pairwise forces (lubrication): internal, no fluid reaction
+    for (const forceModel& m : forces_)
+    {
+        if (m.pairwise())
+        {
+            m.addPairForces(held_.x, held_.v, held_.d, heldForce_);
+        }
+    }
+    timePairs_ = clock.timeIncrement();
+
     Ksl.correctBoundaryConditions();
     KslUs.correctBoundaryConditions();
     fExplicit.correctBoundaryConditions();
@@ -261,7 +312,7 @@ void Foam::particleCloud::computeForces
     reduce(sumFluid, sumOp<vector>());
     const scalar scale = max(mag(sumParticle), VSMALL);
     momentumError_ = (sumParticle + sumFluid)/scale;
-    timeForces_ = clock.elapsedTime();
+    timeForces_ += clock.timeIncrement();
 }
 
 
@@ -269,14 +320,19 @@ void Foam::particleCloud::giveForces()
 {
     const int n = engine_.nLocal();
     vectorField F(n, Zero);
+    scalarField M(n, 0);
     for (label i = 0; i < nOwnHeld_; ++i)
     {
         F[heldOwnIndex_[i]] = heldForce_[i];
+        M[heldOwnIndex_[i]] = heldMass_[i];
     }
+    const label nGuests = heldForce_.size() - nOwnHeld_;
     exchange_.returnForces
     (
-        SubList<vector>(heldForce_, heldForce_.size() - nOwnHeld_, nOwnHeld_),
-        F
+        SubList<vector>(heldForce_, nGuests, nOwnHeld_),
+        SubList<scalar>(heldMass_, nGuests, nOwnHeld_),
+        F,
+        M
     );
     for (int i = 0; i < n; ++i)
     {
@@ -284,6 +340,13 @@ void Foam::particleCloud::giveForces()
         f[0] = F[i].x();
         f[1] = F[i].y();
         f[2] = F[i].z();
+        if (apparentMass_)
+        {
+            // The DEM integrates with the particle's own plus carried mass
+            const scalar r = engine_.radius(i);
+            engine_.rmass(i) =
+                engine_.density(i)*4.0/3.0*constant::mathematical::pi*r*r*r + M[i];
+        }
     }
 }
 
@@ -352,5 +415,5 @@ void Foam::particleCloud::report() const
         << ", momentum error " << mag(momentumError_)
         << ", floored cells " << nFloored_
         << ", time locate " << timeLocate_ << " s, forces " << timeForces_
-        << " s, DEM " << timeDem_ << " s" << nl;
+        << " s, pairs " << timePairs_ << " s, DEM " << timeDem_ << " s" << nl;
 }

@@ -45,12 +45,22 @@ class particleCloud
     //- Cell of each atom (by id) at the previous coupling step
     Map<label> cellCache_;
 
+    //- Velocity of each atom (by id) at the previous coupling step
+    Map<vector> previousVelocity_;
+
+    //- Optional fluid fields the force models read (sampleField bits)
+    unsigned needs_;
+
+    //- Does a model give particles an apparent (added) mass?
+    bool apparentMass_;
+
     // Particles held this step: this rank's own located atoms, then guests
     particleExchange::particleData held_;
     DynamicList<label> heldOwnIndex_;   //!< LIGGGHTS local index (own only)
     label nOwnHeld_;
     particleKernel kernel_;
     DynamicList<vector> heldForce_;
+    DynamicList<scalar> heldMass_;
     bool gathered_;
 
     // Diagnostics of the last step
@@ -58,7 +68,7 @@ class particleCloud
     vector momentumError_;
     label nFloored_;
     label nMisfits_;
-    scalar timeLocate_, timeForces_, timeDem_;
+    scalar timeLocate_, timeForces_, timePairs_, timeDem_;
 
     void gather(volScalarField& eps);
     void computeVoidFraction(volScalarField& eps);

@@ -16,6 +16,7 @@ Foam::labelList Foam::particleExchange::route
     const labelUList& misfits,
     const UList<point>& x,
     const UList<vector>& v,
+    const UList<vector>& a,
     const UList<scalar>& d,
     const UList<scalar>& rho,
     const locateModel& locate,
@@ -55,7 +56,7 @@ Foam::labelList Foam::particleExchange::route
         const labelList& ks = sendIdx[proc];
         labelList idx(ks.size());
         pointField px(ks.size());
-        vectorField pv(ks.size());
+        vectorField pv(ks.size()), pa(ks.size());
         scalarField pd(ks.size()), pr(ks.size());
         forAll(ks, j)
         {
@@ -63,11 +64,12 @@ Foam::labelList Foam::particleExchange::route
             idx[j] = ks[j];
             px[j] = x[i];
             pv[j] = v[i];
+            pa[j] = a[i];
             pd[j] = d[i];
             pr[j] = rho[i];
         }
         UOPstream os(proc, send1);
-        os << idx << px << pv << pd << pr;
+        os << idx << px << pv << pa << pd << pr;
     }
     send1.finishedSends();
 
@@ -79,15 +81,16 @@ Foam::labelList Foam::particleExchange::route
         UIPstream is(proc, send1);
         labelList idx;
         pointField px;
-        vectorField pv;
+        vectorField pv, pa;
         scalarField pd, pr;
-        is >> idx >> px >> pv >> pd >> pr;
+        is >> idx >> px >> pv >> pa >> pd >> pr;
         forAll(idx, j)
         {
             const label c = locate.locate(px[j], -1);
             if (c < 0) continue;
             guests.x.append(px[j]);
             guests.v.append(pv[j]);
+            guests.a.append(pa[j]);
             guests.d.append(pd[j]);
             guests.rho.append(pr[j]);
             guests.cell.append(c);
@@ -122,7 +125,9 @@ Foam::labelList Foam::particleExchange::route
 void Foam::particleExchange::returnForces
 (
     const UList<vector>& guestForces,
-    UList<vector>& forces
+    const UList<scalar>& guestMasses,
+    UList<vector>& forces,
+    UList<scalar>& masses
 ) const
 {
     if (!Pstream::parRun())
@@ -134,10 +139,12 @@ void Foam::particleExchange::returnForces
 
     List<DynamicList<label>> idx(nProcs);
     List<DynamicList<vector>> F(nProcs);
+    List<DynamicList<scalar>> M(nProcs);
     forAll(guestProc_, g)
     {
         idx[guestProc_[g]].append(guestIndex_[g]);
         F[guestProc_[g]].append(guestForces[g]);
+        M[guestProc_[g]].append(guestMasses[g]);
     }
 
     PstreamBuffers buf(Pstream::commsTypes::nonBlocking);
@@ -145,7 +152,7 @@ void Foam::particleExchange::returnForces
     {
         if (proc == me) continue;
         UOPstream os(proc, buf);
-        os << labelList(idx[proc]) << vectorField(F[proc]);
+        os << labelList(idx[proc]) << vectorField(F[proc]) << scalarField(M[proc]);
     }
     buf.finishedSends();
     for (label proc = 0; proc < nProcs; ++proc)
@@ -154,7 +161,12 @@ void Foam::particleExchange::returnForces
         UIPstream is(proc, buf);
         labelList i;
         vectorField f;
-        is >> i >> f;
-        forAll(i, j) forces[misfits_[i[j]]] += f[j];
+        scalarField m;
+        is >> i >> f >> m;
+        forAll(i, j)
+        {
+            forces[misfits_[i[j]]] += f[j];
+            masses[misfits_[i[j]]] += m[j];
+        }
     }
 }

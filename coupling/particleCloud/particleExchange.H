@@ -39,6 +39,7 @@ public:
     {
         DynamicList<point> x;
         DynamicList<vector> v;
+        DynamicList<vector> a;
         DynamicList<scalar> d;
         DynamicList<scalar> rho;
         DynamicList<label> cell;
@@ -54,6 +55,7 @@ public:
         const labelUList& misfits,
         const UList<point>& x,
         const UList<vector>& v,
+        const UList<vector>& a,
         const UList<scalar>& d,
         const UList<scalar>& rho,
         const locateModel& locate,
@@ -62,9 +64,15 @@ public:
 
     label nGuests() const { return guestProc_.size(); }
 
-    //- Send the guests' forces home; add the returned ones to 'forces'
-    //  (indexed by the local index given to route)
-    void returnForces(const UList<vector>& guestForces, UList<vector>& forces) const;
+    //- Send the guests' forces and added masses home; add the returned
+    //  ones to 'forces' and 'masses' (indexed like the arrays given to route)
+    void returnForces
+    (
+        const UList<vector>& guestForces,
+        const UList<scalar>& guestMasses,
+        UList<vector>& forces,
+        UList<scalar>& masses
+    ) const;
 };
 
 } // End namespace Foam

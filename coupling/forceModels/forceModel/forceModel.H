@@ -7,7 +7,8 @@
     fluid); other forces an explicit force, and whether its reaction belongs
     in the fluid's momentum equation (it does not where the fluid equation
     already carries it, as -eps grad(p) does for the pressure force in
-    formulation A).
+    formulation A). Pairwise forces (lubrication) act between particles
+    instead, through addPairForces.
 \*---------------------------------------------------------------------------*/
 
 #ifndef forceModel_H
@@ -17,6 +18,8 @@
 #include "runTimeSelectionTables.H"
 #include "couplingControl.H"
 #include "particleSample.H"
+#include "pointField.H"
+#include "scalarField.H"
 
 namespace Foam
 {
@@ -72,6 +75,22 @@ public:
 
     //- Add this force on one particle
     virtual void add(const particleSample& s, particleForce& f) const = 0;
+
+    //- Which optional fluid fields (sampleField bits) this model reads
+    virtual unsigned needs() const { return 0; }
+
+    //- A force between particle pairs rather than on single particles?
+    virtual bool pairwise() const { return false; }
+
+    //- Add pair forces among the given particles (pairwise models only)
+    virtual void addPairForces
+    (
+        const UList<point>& x,
+        const UList<vector>& v,
+        const UList<scalar>& d,
+        UList<vector>& F
+    ) const
+    {}
 
     virtual word description() const = 0;
 

@@ -34,6 +34,8 @@ public:
     void add(const particleSample& s, particleForce& f) const override;
 
     word description() const override;
+
+    unsigned needs() const override { return sampleGradP; }
 };
 
 } // End namespace Foam

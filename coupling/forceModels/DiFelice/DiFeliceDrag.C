@@ -1,0 +1,47 @@
+#include "DiFeliceDrag.H"
+#include "addToRunTimeSelectionTable.H"
+#include "mathematicalConstants.H"
+
+namespace Foam
+{
+    defineTypeNameAndDebug(DiFeliceDrag, 0);
+    addToRunTimeSelectionTable(forceModel, DiFeliceDrag, dictionary);
+}
+
+
+Foam::DiFeliceDrag::DiFeliceDrag
+(
+    const word& name,
+    const dictionary& dict,
+    const couplingControl& control,
+    const vector& g
+)
+:
+    forceModel(name, dict, control, g)
+{}
+
+
+Foam::scalar Foam::DiFeliceDrag::F(const scalar eps, const scalar Re)
+{
+    // beta = pi/8 Cd rho d^2 eps^2 |ur| eps^-chi; divided by 3 pi mu d eps
+    // with |ur| = Re mu/(rho eps d):  F = Cd Re eps^(1-chi)/24
+    const scalar Rs = max(Re, SMALL);
+    const scalar Cd = sqr(0.63 + 4.8/Foam::sqrt(Rs));
+    const scalar chi = 3.7 - 0.65*Foam::exp(-0.5*sqr(1.5 - Foam::log10(Rs)));
+    return Cd*Rs*Foam::pow(eps, 1 - chi)/24;
+}
+
+
+void Foam::DiFeliceDrag::add(const particleSample& s, particleForce& f) const
+{
+    const scalar rho = control_.rhoFluid();
+    const scalar mu = rho*control_.nuFluid();
+    const scalar Re = rho*s.eps*mag(s.Uf - s.v)*s.d/mu;
+    f.beta += 3*constant::mathematical::pi*mu*s.d*s.eps*F(s.eps, Re);
+}
+
+
+Foam::word Foam::DiFeliceDrag::description() const
+{
+    return "Di Felice (1994) drag, voidage exponent chi(Re)";
+}
