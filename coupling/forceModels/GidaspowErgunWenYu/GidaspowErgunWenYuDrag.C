@@ -18,7 +18,10 @@ Foam::GidaspowErgunWenYuDrag::GidaspowErgunWenYuDrag
 )
 :
     forceModel(name, dict, control, g),
-    switchVoidFraction_(dict.getOrDefault<scalar>("switchVoidFraction", 0.8))
+    switchVoidFraction_
+    (
+        dimensionedScalar::getOrDefault("switchVoidFraction", dict, dimless, 0.8).value()
+    )
 {}
 
 

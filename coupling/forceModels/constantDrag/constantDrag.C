@@ -17,7 +17,7 @@ Foam::constantDrag::constantDrag
 )
 :
     forceModel(name, dict, control, g),
-    beta_(dict.get<scalar>("beta"))
+    beta_(dimensionedScalar("beta", dimMass/dimTime, dict).value())
 {
     if (beta_ < 0)
     {

@@ -1,0 +1,53 @@
+"""Lubrication: two spheres approaching head-on in liquid at rest
+(cases/verification/lubricationPair, lubrication the only force) slow down as
+the Stokes lubrication solution predicts,
+    v(h) = v0 - (12 pi mu r*^2/m) [ln(h0/h) - (h0 - h)/hc],  h >= h_min,
+to 5 % of v0 along the whole approach, and never touch."""
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+
+from foamcase import copy_case, log_numbers, run, set_entry
+
+D, RHO_P, RHO_F, NU = 1e-3, 2500.0, 1000.0, 1e-5
+
+# viscosity factor, initial speed v0, initial gap h0 (as in the case), cutoff (x r*)
+TABLE = [
+    (1.0, 0.02, 1e-4, 0.5),
+    (3.0, 0.05, 1e-4, 0.5),
+    (1.0, 0.02, 2e-4, 1.0),
+]
+
+
+def analytic(h, v0, h0, hc, nu):
+    r_star = D / 4
+    m = RHO_P * math.pi / 6 * D**3
+    k = 12 * math.pi * RHO_F * nu * r_star**2 / m
+    return v0 - k * (np.log(h0 / h) - (h0 - h) / hc)
+
+
+@pytest.mark.parametrize("row", TABLE, ids=[f"nu{r[0]}-v{r[1]}-h{r[2]}-c{r[3]}" for r in TABLE])
+def test_head_on_approach(tmp_path, row):
+    fnu, v0, h0, cutoff = row
+    nu = NU * fnu
+    case = copy_case("verification/lubricationPair", tmp_path)
+    cp = "constant/couplingProperties"
+    set_entry(case, "constant/transportProperties", "nu", nu)
+    set_entry(case, cp, "dem/variables/v0", v0)
+    set_entry(case, cp, "dem/variables/gap0", h0)
+    set_entry(case, cp, "forceModels/lubrication/cutoff", cutoff)
+    run(["./Allrun"], cwd=case)
+    t, h, v = np.loadtxt(case / "dem/out/pair.txt", unpack=True)
+    hc = cutoff * D / 4
+    v_ref = analytic(h, v0, h0, hc, nu)
+    moving = v_ref > 0.05 * v0        # until the pair has (nearly) stopped
+    err = np.max(np.abs(v[moving] - v_ref[moving])) / v0
+    print(f"nu {nu:g} v0 {v0} h0 {h0} hc {hc:.3g}: min gap {h.min():.3e} m, "
+          f"final speed {v[-1]:.3e} (analytic {v_ref[-1]:.3e}), max error {err:.2e} v0")
+    assert err < 0.05
+    assert h.min() > 0, "the spheres touched"
+    log = (case / "log.vansDemFoam").read_text()
+    assert log_numbers(log, "pairs")  # the cost of the pair force is reported
