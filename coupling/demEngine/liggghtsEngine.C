@@ -47,12 +47,31 @@ Foam::liggghtsEngine::liggghtsEngine
     inputFile_(control.demDict().get<fileName>("input")),
     screenFile_(control.demDict().getOrDefault<fileName>("screen", "log.liggghts")),
     firstRun_(true),
+    restartFile_(),
     nLocal_(0),
     x_(nullptr), v_(nullptr), radius_(nullptr), density_(nullptr), rmass_(nullptr),
     tag_(nullptr), force_(nullptr)
 {
     const Time& runTime = mesh.time();
     const fileName input = runTime.globalPath()/inputFile_;
+
+    // A run that starts from a written time continues from its checkpoint;
+    // a written time without a complete one was cut off while writing
+    if (runTime.value() > 0)
+    {
+        const word t(runTime.timeName());
+        if (!isFile(runTime.globalPath()/checkpointMarker(t)))
+        {
+            FatalErrorInFunction
+                << "time " << t << " has no complete DEM checkpoint ("
+                << checkpointMarker(t) << " is missing): the run that wrote it"
+                << " was stopped while writing, or it was not written by"
+                << " vansDemFoam." << nl << "    Restart from the last complete"
+                << " checkpoint with 'Allrun -restart' (it sets startTime), or"
+                << " start from 0." << exit(FatalError);
+        }
+        restartFile_ = checkpointFile(t);
+    }
     if (!isFile(input))
     {
         FatalIOErrorInFunction(control.demDict())
@@ -167,6 +186,15 @@ void Foam::liggghtsEngine::defineVariables
 
     define("dt_dem", control.demTimeStep());
     define("couple_every", control.demStepsPerCoupling());
+
+    // Restart: the input reads the checkpoint instead of creating the box
+    // and its particles ('if "${restart} == 1" then "read_restart ${restartFile}"')
+    define("restart", restarted() ? 1 : 0);
+    command
+    (
+        "variable restartFile string "
+      + (restarted() ? std::string(restartFile_) : std::string("none"))
+    );
     define("rho_f", control.rhoFluid());
     define("nu_f", control.nuFluid());
 
@@ -284,9 +312,34 @@ void Foam::liggghtsEngine::fetch()
 }
 
 
-void Foam::liggghtsEngine::writeRestart(const fileName& file)
+Foam::fileName Foam::liggghtsEngine::checkpointFile(const word& timeName)
 {
-    command("write_restart " + file);
+    return fileName("dem/restart")/(timeName + ".restart");
+}
+
+
+Foam::fileName Foam::liggghtsEngine::checkpointMarker(const word& timeName)
+{
+    return fileName("dem/restart")/(timeName + ".complete");
+}
+
+
+void Foam::liggghtsEngine::checkpoint(const fileName& file)
+{
+    if (Pstream::master())
+    {
+        mkDir(file.path());
+    }
+    const fileName tmp(file + ".writing");
+    command("write_restart " + tmp);
+    if (Pstream::master())
+    {
+        Foam::mv(tmp, file);
+    }
+    // The same set-up a restarted run does first (neighbour lists built
+    // afresh): continued and restarted runs stay identical
+    command("run 0 post no");
+    fetch();
 }
 
 

@@ -30,6 +30,9 @@ class liggghtsEngine
     fileName screenFile_;
     bool firstRun_;
 
+    //- The checkpoint this run starts from (empty: a fresh start)
+    fileName restartFile_;
+
     // Owned-atom arrays, valid until the next run
     int nLocal_;
     double** x_;
@@ -41,6 +44,14 @@ class liggghtsEngine
     double** force_;
 
     void defineVariables(const couplingControl& control, const fvMesh& mesh);
+
+public:
+
+    //- Where the checkpoint of a time goes (relative to the case)
+    static fileName checkpointFile(const word& timeName);
+    static fileName checkpointMarker(const word& timeName);
+
+private:
 
 public:
 
@@ -59,8 +70,13 @@ public:
     //- Re-extract the owned-atom pointers (atoms migrate and reorder)
     void fetch();
 
-    //- Write a LIGGGHTS restart file
-    void writeRestart(const fileName& file);
+    //- Write the DEM state of this instant as a checkpoint, atomically
+    //  (a temporary file renamed when complete), then set LIGGGHTS up again
+    //  so that the run goes on exactly as a run restarted from it would
+    void checkpoint(const fileName& file);
+
+    //- Did this run start from a checkpoint?
+    bool restarted() const { return !restartFile_.empty(); }
 
     int nLocal() const { return nLocal_; }
     const double* x(int i) const { return x_[i]; }

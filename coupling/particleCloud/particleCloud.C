@@ -394,6 +394,23 @@ void Foam::particleCloud::evolve
 }
 
 
+void Foam::particleCloud::checkpoint()
+{
+    const Time& runTime = mesh_.time();
+    const word t(runTime.timeName());
+    engine_.checkpoint(liggghtsEngine::checkpointFile(t));
+
+    // Every rank has written its fields and the DEM its file: mark complete
+    returnReduce(true, andOp<bool>());
+    if (Pstream::master())
+    {
+        OFstream os(runTime.globalPath()/liggghtsEngine::checkpointMarker(t));
+        os  << "time " << t << nl
+            << "demAtoms " << engine_.nGlobal() << nl;
+    }
+}
+
+
 Foam::label Foam::particleCloud::nParticles() const
 {
     return returnReduce(held_.x.size(), sumOp<label>());

@@ -106,6 +106,10 @@ public:
 
     liggghtsEngine& engine() { return engine_; }
 
+    //- At a write time: the DEM checkpoint of the same instant, then the
+    //  marker that says this time's checkpoint (fluid and DEM) is complete
+    void checkpoint();
+
     //- One line of diagnostics for the log
     void report() const;
 };

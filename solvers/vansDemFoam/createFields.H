@@ -31,7 +31,8 @@ volVectorField U
     mesh
 );
 
-// Fluid volume fraction, from the particles
+// Fluid volume fraction, from the particles; read on a restart, where it is
+// the old-time value of the first step
 volScalarField voidfraction
 (
     IOobject("voidfraction", runTime.timeName(), mesh, IOobject::NO_READ, IOobject::AUTO_WRITE),
@@ -39,6 +40,14 @@ volScalarField voidfraction
     dimensionedScalar("one", dimless, 1.0),
     zeroGradientFvPatchScalarField::typeName
 );
+{
+    IOobject io("voidfraction", runTime.timeName(), mesh, IOobject::MUST_READ);
+    if (io.typeHeaderOk<volScalarField>(true))
+    {
+        voidfraction.primitiveFieldRef() = volScalarField(io, mesh).primitiveField();
+        voidfraction.correctBoundaryConditions();
+    }
+}
 voidfraction.oldTime();
 
 // Fluid-particle exchange, per unit fluid mass: the implicit coefficient

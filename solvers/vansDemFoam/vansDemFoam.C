@@ -71,6 +71,10 @@ int main(int argc, char *argv[])
         }
 
         runTime.write();
+        if (runTime.writeTime())
+        {
+            cloud.checkpoint();
+        }
 
         // Progress: simulated time, share done, estimated time left
         const scalar done = (runTime.value() - tStart)/max(tEnd - tStart, VSMALL);

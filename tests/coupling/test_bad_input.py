@@ -33,7 +33,7 @@ TABLE = [
     ("negative-diameter", [(CP, "dem/variables/dp", -0.001)], ["LIGGGHTS stopped the run"]),
     ("zero-density", [(CP, "dem/variables/rhop", 0)], ["LIGGGHTS stopped the run"]),
     ("particle-outside-mesh",
-     [("dem/in.liggghts", "text", ("${mesh_zmax} units box\ncreate_box", "$(v_mesh_zmax+0.01) units box\ncreate_box")),
+     [("dem/in.liggghts", "text", ("${mesh_zmax} units box\nif", "$(v_mesh_zmax+0.01) units box\nif")),
       ("dem/in.liggghts", "text", ("$(v_mesh_zmax-2*v_dp) units box", "$(v_mesh_zmax+0.005) units box"))],
      ["outside the fluid mesh", "ignoreOutsideParticles"]),
     ("bad-radiusFactor", [(CP, "voidFractionModel", "bigParticle"), (CP, "radiusFactor", -1)],

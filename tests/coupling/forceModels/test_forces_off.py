@@ -17,6 +17,7 @@ VARIABLES = {
     "mesh_xmax": "0.01", "mesh_ymax": "0.01", "mesh_zmax": "0.02",
     "procs_x": "1", "procs_y": "1", "procs_z": "1",
     "dp": "0.001", "rhop": "2500", "nParticles": "300", "dumpEvery": "250",
+    "restart": "0", "restartFile": "none",
 }
 
 
