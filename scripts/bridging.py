@@ -132,10 +132,17 @@ def find_arch(frame: Frame, op: Opening, band: float | None = None, contact_tol:
 
 def detect_jam(paths: str | Sequence[str], dt: float, op: Opening, window: float,
                min_upstream: int = 1, max_crossings: int = 0, density: float | None = None,
-               diameter: float | None = None, band: float | None = None) -> JamResult:
-    """Stream the dumps, build the discharge series, detect clogs and the final jam."""
+               diameter: float | None = None, band: float | None = None,
+               count_vanished: bool = False, require_arch: bool = False) -> JamResult:
+    """Stream the dumps, build the discharge series, detect clogs and the final jam.
+
+    ``count_vanished``: a particle upstream in the previous frame and absent now (removed at an
+    outlet between two frames) counts as discharged. ``require_arch``: a final quiet period is a
+    jam only if an arch spans the opening in the confirming frame (so particles resting in dead
+    zones beside the opening, e.g. on the ledges of a sudden step, are not a clog)."""
     t_l, nup_l, dm_l, nc_l = [], [], [], []
     prev_ids: np.ndarray | None = None
+    prev_m: np.ndarray | None = None
     quiet_start: float | None = None
     confirmed_frame: Frame | None = None
     confirmed_start: float | None = None
@@ -155,9 +162,14 @@ def detect_jam(paths: str | Sequence[str], dt: float, op: Opening, window: float
         else:
             crossed = ~up & np.isin(ids, prev_ids, assume_unique=True)
             ncross, dm = int(crossed.sum()), float(m[crossed].sum())
+            if count_vanished:
+                gone = ~np.isin(prev_ids, ids, assume_unique=True)
+                ncross += int(gone.sum())
+                dm += float(prev_m[gone].sum())  # type: ignore[index]
         nup = int(up.sum())
         t_l.append(t); nup_l.append(nup); dm_l.append(dm); nc_l.append(ncross)
-        prev_ids = np.sort(ids[up])
+        order = np.argsort(ids[up])
+        prev_ids, prev_m = ids[up][order], np.asarray(m, float)[up][order]
         quiet = len(t_l) > 1 and ncross <= max_crossings and nup >= min_upstream
         if quiet:
             if quiet_start is None:
@@ -181,6 +193,8 @@ def detect_jam(paths: str | Sequence[str], dt: float, op: Opening, window: float
     before = float(dm_a[t_a <= confirmed_start + 1e-12].sum())  # type: ignore[operator]
     k = int(np.searchsorted(t_a, confirmed_start))  # type: ignore[arg-type]
     arch = find_arch(confirmed_frame, op, band, diameter=diameter)  # type: ignore[arg-type]
+    if require_arch and arch is None:      # flow stopped, opening free: drained, not jammed
+        return JamResult(False, None, float(dm_a.sum()), None, None, clogs[:-1], series)
     return JamResult(True, confirmed_start, before, int(nup_l[k]), arch, clogs, series,
                      confirmed_frame)
 
@@ -237,13 +251,17 @@ def main(argv: Sequence[str] | None = None) -> int:
     p.add_argument("--dp", type=float, help="diameter if the dump has no radius column")
     p.add_argument("--band", type=float, help="arch search distance from the plane [m] "
                    "(default: 6 max radii)")
+    p.add_argument("--count-vanished", action="store_true", help="a particle removed between "
+                   "frames (outlet) while upstream counts as discharged")
+    p.add_argument("--require-arch", action="store_true", help="a jam needs an arch spanning "
+                   "the opening (dead zones beside it are not a clog)")
     p.add_argument("--out", default="bridging")
     a = p.parse_args(argv)
     op = Opening(AX.index(a.flow_axis), a.direction, a.plane, AX.index(a.lateral_axis),
                  *a.opening)
     try:
         res = detect_jam(a.dumps, a.dt, op, a.window, a.min_upstream, a.max_crossings, a.density,
-                         a.dp, a.band)
+                         a.dp, a.band, a.count_vanished, a.require_arch)
     except (KeyError, ValueError, FileNotFoundError) as exc:
         print(f"bridging: error: {exc}", file=sys.stderr)
         return 2
