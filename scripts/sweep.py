@@ -312,15 +312,25 @@ def logistic_fit(x: np.ndarray, y: np.ndarray, iters: int = 100) -> tuple[float,
         return None
     if x[y == 1].max() < x[y == 0].min():      # perfect separation: no finite scale
         return None
-    b = np.array([0.0, -1.0])                   # logit P = b0 + b1 x
-    X = np.column_stack([np.ones_like(x), x])
-    for _ in range(iters):
-        p = 1 / (1 + np.exp(-(X @ b)))
+    xm, xs = float(x.mean()), float(x.std()) or 1.0
+    X = np.column_stack([np.ones_like(x), (x - xm) / xs])   # logit P = b0 + b1 (x - xm)/xs
+
+    def loglik(b: np.ndarray) -> float:
+        z = X @ b
+        return float(np.sum(y * z - np.logaddexp(0.0, z)))
+
+    b = np.zeros(2)
+    for _ in range(iters):                       # Newton with step halving (IRLS)
+        p = 1 / (1 + np.exp(-np.clip(X @ b, -500, 500)))
         W = p * (1 - p) + 1e-12
         step = np.linalg.solve(X.T @ (W[:, None] * X), X.T @ (y - p))
-        b += step
-        if np.max(np.abs(step)) < 1e-10:
+        f0, lam = loglik(b), 1.0
+        while loglik(b + lam * step) < f0 - 1e-12 and lam > 1e-6:
+            lam *= 0.5
+        b = b + lam * step
+        if np.max(np.abs(lam * step)) < 1e-10:
             break
+    b = np.array([b[0] - b[1] * xm / xs, b[1] / xs])
     if b[1] >= 0:
         return None
     return float(-b[0] / b[1]), float(-1 / b[1])
