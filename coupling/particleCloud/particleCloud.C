@@ -26,7 +26,8 @@ Foam::particleCloud::particleCloud
     momentumError_(Zero),
     nFloored_(0),
     nMisfits_(0),
-    timeLocate_(0), timeForces_(0), timePairs_(0), timeDem_(0)
+    timers_(),
+    demSteps_(0)
 {
     uniformDimensionedVectorField g
     (
@@ -118,11 +119,13 @@ void Foam::particleCloud::gather(volScalarField& eps)
     }
     cellCache_.transfer(newCache);
     previousVelocity_.transfer(newVelocity);
+    timers_.add(stageTimers::locate, clock.timeIncrement());
     nOwnHeld_ = heldOwnIndex_.size();
     nMisfits_ = returnReduce(misfits.size(), sumOp<label>());
 
     const labelList found =
         exchange_.route(misfits, x, v, a, d, rho, locate_(), held_);
+    timers_.add(stageTimers::exchange, clock.timeIncrement());
 
     forAll(misfits, k)
     {
@@ -148,7 +151,7 @@ void Foam::particleCloud::gather(volScalarField& eps)
     }
     computeVoidFraction(eps);
     gathered_ = true;
-    timeLocate_ = clock.elapsedTime();
+    timers_.add(stageTimers::voidFraction, clock.timeIncrement());
 }
 
 
@@ -286,7 +289,7 @@ void Foam::particleCloud::computeForces
             fE[c] += w*f.fluidReaction;
         }
     }
-    timeForces_ = clock.timeIncrement();
+    timers_.add(stageTimers::forces, clock.timeIncrement());
 
     // Pairwise forces (lubrication): internal, no fluid reaction
     for (const forceModel& m : forces_)
@@ -296,7 +299,7 @@ void Foam::particleCloud::computeForces
             m.addPairForces(held_.x, held_.v, held_.d, heldForce_);
         }
     }
-    timePairs_ = clock.timeIncrement();
+    timers_.add(stageTimers::pairs, clock.timeIncrement());
 
     Ksl.correctBoundaryConditions();
     KslUs.correctBoundaryConditions();
@@ -312,12 +315,13 @@ void Foam::particleCloud::computeForces
     reduce(sumFluid, sumOp<vector>());
     const scalar scale = max(mag(sumParticle), VSMALL);
     momentumError_ = (sumParticle + sumFluid)/scale;
-    timeForces_ += clock.timeIncrement();
+    timers_.add(stageTimers::forces, clock.timeIncrement());
 }
 
 
 void Foam::particleCloud::giveForces()
 {
+    clockTime clock;
     const int n = engine_.nLocal();
     vectorField F(n, Zero);
     scalarField M(n, 0);
@@ -334,6 +338,7 @@ void Foam::particleCloud::giveForces()
         F,
         M
     );
+    timers_.add(stageTimers::exchange, clock.timeIncrement());
     for (int i = 0; i < n; ++i)
     {
         double* f = engine_.force(i);
@@ -361,12 +366,15 @@ void Foam::particleCloud::evolve
     volVectorField& fExplicit
 )
 {
+    timers_.newStep();
+
     // Dry: the DEM alone, as LIGGGHTS would run it by itself
     if (control_.dry())
     {
         clockTime clock;
         engine_.run(control_.demStepsPerCoupling());
-        timeDem_ = clock.elapsedTime();
+        timers_.add(stageTimers::dem, clock.elapsedTime());
+        demSteps_ += control_.demStepsPerCoupling();
         return;
     }
 
@@ -389,7 +397,8 @@ void Foam::particleCloud::evolve
         giveForces();
         clockTime clock;
         engine_.run(control_.demStepsPerCoupling());
-        timeDem_ = clock.elapsedTime();
+        timers_.add(stageTimers::dem, clock.elapsedTime());
+        demSteps_ += control_.demStepsPerCoupling();
     }
 }
 
@@ -421,8 +430,8 @@ void Foam::particleCloud::report() const
 {
     if (control_.dry())
     {
-        Info<< "DEM: atoms " << engine_.nGlobal() << ", time DEM " << timeDem_
-            << " s" << nl;
+        Info<< "DEM: atoms " << engine_.nGlobal() << ", time DEM "
+            << timers_.last(stageTimers::dem) << " s" << nl;
         return;
     }
     Info<< "Coupling: particles " << nParticles()
@@ -431,6 +440,30 @@ void Foam::particleCloud::report() const
         << ", volume error " << volumeError_
         << ", momentum error " << mag(momentumError_)
         << ", floored cells " << nFloored_
-        << ", time locate " << timeLocate_ << " s, forces " << timeForces_
-        << " s, pairs " << timePairs_ << " s, DEM " << timeDem_ << " s" << nl;
+        << ", time locate " << timers_.last(stageTimers::locate)
+        << " s, exchange " << timers_.last(stageTimers::exchange)
+        << " s, void fraction " << timers_.last(stageTimers::voidFraction)
+        << " s, forces " << timers_.last(stageTimers::forces)
+        << " s, pairs " << timers_.last(stageTimers::pairs)
+        << " s, DEM " << timers_.last(stageTimers::dem) << " s" << nl;
+}
+
+
+void Foam::particleCloud::summary(const scalar wallTime) const
+{
+    // Rank 0's times (the slowest rank sets the pace; ranks differ little
+    // when the decompositions are aligned)
+    Info<< nl << "Timing summary (wall " << wallTime << " s):" << nl;
+    for (label s = 0; s < stageTimers::nStages; ++s)
+    {
+        const stageTimers::stage st = static_cast<stageTimers::stage>(s);
+        Info<< "    " << stageTimers::name(st) << ": " << timers_.total(st)
+            << " s (" << 100*timers_.total(st)/max(wallTime, VSMALL) << " %)" << nl;
+    }
+    Info<< "    coupling (locate + exchange + void fraction + forces + pairs): "
+        << timers_.couplingTotal() << " s ("
+        << 100*timers_.couplingTotal()/max(wallTime, VSMALL) << " %)" << nl
+        << "    DEM throughput: " << demSteps_*scalar(engine_.nGlobal())
+           /max(timers_.total(stageTimers::dem), VSMALL)
+        << " particle-steps/s" << nl << endl;
 }

@@ -26,6 +26,7 @@
 #include "particleKernel.H"
 #include "particleExchange.H"
 #include "Map.H"
+#include "stageTimers.H"
 
 namespace Foam
 {
@@ -68,7 +69,8 @@ class particleCloud
     vector momentumError_;
     label nFloored_;
     label nMisfits_;
-    scalar timeLocate_, timeForces_, timePairs_, timeDem_;
+    stageTimers timers_;
+    label demSteps_;
 
     void gather(volScalarField& eps);
     void computeVoidFraction(volScalarField& eps);
@@ -112,6 +114,12 @@ public:
 
     //- One line of diagnostics for the log
     void report() const;
+
+    //- The run's stage timers (the solver adds its fluid solve)
+    stageTimers& timers() { return timers_; }
+
+    //- Where the time went, at the end of a run
+    void summary(const scalar wallTime) const;
 };
 
 } // End namespace Foam

@@ -59,6 +59,7 @@ int main(int argc, char *argv[])
 
         if (coupling.solveFluid())
         {
+            clockTime fluidClock;
             while (pimple.loop())
             {
                 #include "UEqn.H"
@@ -68,6 +69,7 @@ int main(int argc, char *argv[])
                     #include "pEqn.H"
                 }
             }
+            cloud.timers().add(stageTimers::fluid, fluidClock.elapsedTime());
         }
 
         runTime.write();
@@ -85,11 +87,13 @@ int main(int argc, char *argv[])
         }
         lastProgress = elapsed;
         Info<< "Progress: t = " << runTime.value() << " s, "
-            << label(100*done) << " % done, elapsed " << elapsed
+            << label(100*done) << " % done, particles " << cloud.engine().nGlobal()
+            << ", elapsed " << elapsed
             << " s, ETA " << (done > 0 ? elapsed*(1 - done)/done : 0) << " s"
             << nl << endl;
     }
 
+    cloud.summary(wallClock.elapsedTime());
     Info<< "End\n" << endl;
     return 0;
 }
