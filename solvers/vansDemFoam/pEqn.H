@@ -2,7 +2,9 @@
 //   d(eps)/dt + div(epsf phiU) = 0,  phiU = phiHbyA - rAUf pCoeff snGrad(p) |Sf|
 // with the body forces (gravity, drag towards Us, explicit reactions) on
 // faces, like the buoyancy of buoyantPimpleFoam: no checkerboarding where
-// the drag is large.
+// the drag is large. The cell velocity is corrected with cell gradients: the
+// face-reconstructed correction misbehaved next to outlets on gmsh meshes
+// (cases/chuteSlurry blew up in its first step; pimpleFoam did not).
 {
     const volScalarField rAU("rAU", 1.0/UEqn.A());
     const surfaceScalarField rAUf("rAUf", fvc::interpolate(rAU));
@@ -40,7 +42,7 @@
         if (pimple.finalNonOrthogonalIter())
         {
             phi = epsf*phiHbyA - pEqn.flux();
-            U = HbyA + rAU*fvc::reconstruct((phiForces - pEqn.flux()/epsf)/rAUf);
+            U = HbyA + rAU*(bodyForce - (formulationA ? voidfraction*fvc::grad(p) : fvc::grad(p)));
             U.correctBoundaryConditions();
         }
     }
