@@ -72,8 +72,21 @@ Foam::couplingControl::couplingControl(const Time& runTime)
             false
         )
     );
-    rhoFluid_ = dimensionedScalar("rho", dimDensity, transport).value();
-    nuFluid_ = dimensionedScalar("nu", dimViscosity, transport).value();
+    // OpenFOAM aborts on wrong dimensions: turn that into a clean exit
+    const bool throwing = FatalIOError.throwExceptions();
+    try
+    {
+        rhoFluid_ = dimensionedScalar("rho", dimDensity, transport).value();
+        nuFluid_ = dimensionedScalar("nu", dimViscosity, transport).value();
+    }
+    catch (const Foam::IOerror& err)
+    {
+        FatalIOError.throwExceptions(throwing);
+        FatalIOErrorInFunction(transport)
+            << "rho [kg/m3] and nu [m2/s]: " << err.message().c_str()
+            << exit(FatalIOError);
+    }
+    FatalIOError.throwExceptions(throwing);
     if (rhoFluid_ <= 0 || nuFluid_ <= 0)
     {
         FatalIOErrorInFunction(transport)

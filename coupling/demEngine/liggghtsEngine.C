@@ -1,7 +1,6 @@
 #include "liggghtsEngine.H"
 #include "library.h"
-#include "lammps.h"
-#include "modify.h"
+#include "liggghtsInternals.H"
 #include <cstdlib>
 #include <fstream>
 #include <deque>
@@ -105,6 +104,14 @@ Foam::liggghtsEngine::liggghtsEngine
     lammps_file(lmp_, const_cast<char*>(input.c_str()));
     insideDem = false;
 
+    if (!liggghtsInternals::boxExists(lmp_))
+    {
+        FatalIOErrorInFunction(control.demDict())
+            << "input: the LIGGGHTS input " << inputFile_ << " creates no"
+            << " simulation box (create_box, or read_restart ${restartFile}"
+            << " on a restart): is it empty?" << exit(FatalIOError);
+    }
+
     // One source for the time step: the input must use ${dt_dem}
     const double dt = *static_cast<double*>(lammps_extract_global(lmp_, const_cast<char*>("dt")));
     if (mag(dt - control.demTimeStep()) > 1e-12*control.demTimeStep())
@@ -117,7 +124,6 @@ Foam::liggghtsEngine::liggghtsEngine
 
     // The coupling fixes are libcoupling's: couple_every comes from the
     // coupling interval, so the two sides cannot disagree
-    LAMMPS_NS::Modify* modify = static_cast<LAMMPS_NS::LAMMPS*>(lmp_)->modify;
     if (control.dry())
     {
         // DEM alone: exactly the LIGGGHTS run of the input, nothing added
@@ -126,8 +132,9 @@ Foam::liggghtsEngine::liggghtsEngine
     }
     if
     (
-        modify->n_fixes_style_strict("couple/cfd")
-      + modify->n_fixes_style("couple/cfd/force") > 0
+        liggghtsInternals::nFixesOfStyle(lmp_, "couple/cfd")
+      + liggghtsInternals::nFixesOfStyle(lmp_, "couple/cfd/force")
+      + liggghtsInternals::nFixesOfStyle(lmp_, "couple/cfd/force/implicit") > 0
     )
     {
         FatalIOErrorInFunction(control.demDict())

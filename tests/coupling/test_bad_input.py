@@ -1,7 +1,10 @@
-"""Bad input ends with a clear message and a non-zero exit, never a crash or
-silent garbage. One table: the edit made to a copy of the settling case and
-the words the error must contain."""
+"""Bad input ends with a clear message and a non-zero exit, never a crash, a
+hang or silent garbage, and leaves earlier results alone. One table (the
+catalogue): the edit made to a copy of the settling case and the words the
+error must contain."""
 from __future__ import annotations
+
+import shutil
 
 import pytest
 
@@ -38,6 +41,30 @@ TABLE = [
      ["outside the fluid mesh", "ignoreOutsideParticles"]),
     ("bad-radiusFactor", [(CP, "voidFractionModel", "bigParticle"), (CP, "radiusFactor", -1)],
      ["radiusFactor", "positive"]),
+    ("broken-dictionary-syntax", [(CP, "text", ("mode                prescribedFluid;", "mode prescribedFluid"))],
+     ["couplingProperties"]),
+    ("missing-couplingProperties", [(CP, "delete", None)], ["couplingProperties"]),
+    ("wrong-dimensions", [("constant/transportProperties", "text", ("nu              1e-6;", "nu [0 3 -1 0 0 0 0] 1e-6;"))],
+     ["dimensions", "nu"]),
+    ("negative-viscosity", [("constant/transportProperties", "nu", -1e-6)], ["rho and nu must be positive"]),
+    ("zero-stepsPerCoupling", [(CP, "dem/stepsPerCoupling", 0)], ["stepsPerCoupling", "at least 1"]),
+    ("negative-dem-timeStep", [(CP, "dem/timeStep", -1e-5)], ["timeStep", "must be positive"]),
+    ("unknown-formulation", [(CP, "formulation", "C")], ["formulation", "A", "B"]),
+    ("missing-voidFractionModel", [(CP, "voidFractionModel", None)], ["voidFractionModel", "couplingProperties"]),
+    ("force-entry-not-a-dict", [(CP, "forceModels", "{ drag SchillerNaumann; }")],
+     ["forceModels", "must be a dictionary with a 'type'"]),
+    ("lubrication-gaps-reversed", [(CP, "forceModels", "{ lub { type lubrication; cutoff 0.01; minGap 0.5; } }")],
+     ["minGap", "cutoff"]),
+    ("addedMass-unknown-law", [(CP, "forceModels", "{ am { type addedMass; coefficient magic; } }")],
+     ["coefficient", "magic", "constant, Zuber"]),
+    ("addedMass-negative-Ca", [(CP, "forceModels", "{ am { type addedMass; Ca -0.5; } }")],
+     ["Ca", "must not be negative"]),
+    ("non-numeric-dem-variable", [(CP, "dem/variables/dp", "big")], ["dp", "couplingProperties"]),
+    ("empty-liggghts-input", [("dem/in.liggghts", "write", "")], ["creates no simulation box", "in.liggghts"]),
+    ("field-for-a-missing-patch", [("0/U", "text", ("walls       { type noSlip; }", "wallz       { type noSlip; }"))],
+     ["walls", "U"]),
+    ("restart-without-checkpoint", [("system/controlDict", "startFrom", "latestTime"), ("0", "copyto", "0.0002")],
+     ["no complete DEM checkpoint", "Allrun -restart"]),
 ]
 
 
@@ -49,6 +76,12 @@ def apply(case, edits):
             text = path.read_text()
             assert old in text, f"{file} no longer holds {old!r}"
             path.write_text(text.replace(old, new))
+        elif entry == "delete":
+            path.unlink()
+        elif entry == "write":
+            path.write_text(value)
+        elif entry == "copyto":
+            shutil.copytree(path, case / value)
         elif value is None:
             run(["foamDictionary", "-entry", entry, "-remove", file], cwd=case)
         else:
@@ -61,10 +94,13 @@ def test_bad_input_is_a_clear_error(tmp_path, row):
     case = copy_case("verification/settlingSphere", tmp_path)
     (case / "dem/out").mkdir(parents=True, exist_ok=True)
     run(["blockMesh"], cwd=case)
+    keep = case / "dem/out/earlier-result.txt"      # results already there stay
+    keep.write_text("an earlier run's result\n")
     apply(case, edits)
-    proc = run(["vansDemFoam"], cwd=case, check=False, timeout=120)
+    proc = run(["vansDemFoam"], cwd=case, check=False, timeout=120)   # no hang
     text = proc.stdout + proc.stderr
     assert proc.returncode != 0, text[-2000:]
-    assert proc.returncode not in (-11, 139), "segfault"
+    assert proc.returncode not in (-11, 139, -6, 134), "crashed"
     for f in fragments:
         assert f in text, f"missing {f!r} in:\n{text[-2500:]}"
+    assert keep.read_text() == "an earlier run's result\n"

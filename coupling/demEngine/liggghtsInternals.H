@@ -1,0 +1,21 @@
+/*---------------------------------------------------------------------------*\
+    libcoupling: liggghtsInternals
+
+    The few questions libcoupling asks of LIGGGHTS's own classes (not its C
+    library interface). Kept in one translation unit without OpenFOAM's
+    headers: LIGGGHTS's 'class Pair' clashes with Foam::Pair.
+\*---------------------------------------------------------------------------*/
+
+#ifndef liggghtsInternals_H
+#define liggghtsInternals_H
+
+namespace liggghtsInternals
+{
+    //- Does the instance have a simulation box?
+    bool boxExists(void* lmp);
+
+    //- How many fixes of this style (exact name) the instance has
+    int nFixesOfStyle(void* lmp, const char* style);
+}
+
+#endif
