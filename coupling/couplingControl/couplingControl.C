@@ -38,8 +38,33 @@ Foam::couplingControl::couplingControl(const Time& runTime)
     cfdStepsPerCoupling_(1),
     rhoFluid_(0),
     nuFluid_(0),
-    ignoreOutsideParticles_(getOrDefault<bool>("ignoreOutsideParticles", false))
+    ignoreOutsideParticles_(getOrDefault<bool>("ignoreOutsideParticles", false)),
+    maxVoidFractionChange_(getOrDefault<scalar>("maxVoidFractionChange", 0.05)),
+    maxCourant_(getOrDefault<scalar>("maxCourant", 5)),
+    maxIntervalToResponseTime_
+    (
+        getOrDefault<scalar>("maxIntervalToResponseTime", 2)
+    )
 {
+    if (!(maxVoidFractionChange_ > 0) || maxVoidFractionChange_ > 1)
+    {
+        FatalIOErrorInFunction(*this)
+            << "maxVoidFractionChange " << maxVoidFractionChange_
+            << " must lie in (0, 1] (1: the fluid sees every change at once)"
+            << exit(FatalIOError);
+    }
+    if (!(maxCourant_ > 0))
+    {
+        FatalIOErrorInFunction(*this)
+            << "maxCourant " << maxCourant_ << " must be positive"
+            << exit(FatalIOError);
+    }
+    if (!(maxIntervalToResponseTime_ > 0))
+    {
+        FatalIOErrorInFunction(*this)
+            << "maxIntervalToResponseTime " << maxIntervalToResponseTime_
+            << " must be positive" << exit(FatalIOError);
+    }
     if (voidFractionFloor_ <= 0 || voidFractionFloor_ >= 1)
     {
         FatalIOErrorInFunction(*this)
@@ -114,7 +139,11 @@ Foam::couplingControl::couplingControl(const Time& runTime)
         << ", interval " << couplingInterval() << " s = "
         << demStepsPerCoupling_ << " DEM steps of " << demTimeStep_
         << " s = " << cfdStepsPerCoupling_ << " CFD steps"
-        << ", void-fraction floor " << voidFractionFloor_ << nl;
+        << ", void-fraction floor " << voidFractionFloor_ << nl
+        << "Coupling: limits: fluid void-fraction change per CFD step "
+        << maxVoidFractionChange_ << ", Courant number " << maxCourant_
+        << ", coupling interval/particle response time "
+        << maxIntervalToResponseTime_ << nl;
 }
 
 

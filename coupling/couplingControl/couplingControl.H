@@ -54,6 +54,9 @@ private:
     scalar rhoFluid_;
     scalar nuFluid_;
     bool ignoreOutsideParticles_;
+    scalar maxVoidFractionChange_;
+    scalar maxCourant_;
+    scalar maxIntervalToResponseTime_;
 
 public:
 
@@ -78,6 +81,21 @@ public:
     scalar rhoFluid() const { return rhoFluid_; }
     scalar nuFluid() const { return nuFluid_; }
     bool ignoreOutsideParticles() const { return ignoreOutsideParticles_; }
+
+    //- Largest change of the fluid's void fraction in one CFD step (the
+    //  fluid's eps follows the particles' at this bounded rate; 1: no limit)
+    scalar maxVoidFractionChange() const { return maxVoidFractionChange_; }
+
+    //- Largest fluid Courant number before the run is stopped with an error
+    scalar maxCourant() const { return maxCourant_; }
+
+    //- Largest coupling interval over particle response time (m_p + m_a)/beta
+    //  before the run is stopped (the DEM integrates the drag explicitly
+    //  over the interval: unstable above 2)
+    scalar maxIntervalToResponseTime() const
+    {
+        return maxIntervalToResponseTime_;
+    }
 
     //- Is this CFD time step a coupling step?
     bool couplingStep(const Time& runTime) const;

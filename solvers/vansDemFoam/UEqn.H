@@ -3,23 +3,23 @@
 // forces enter the pressure equation on faces (see pEqn.H).
 fvVectorMatrix UEqn
 (
-    fvm::ddt(voidfraction, U)
+    fvm::ddt(voidfractionFluid, U)
   + fvm::div(phi, U)
-  - fvm::laplacian(voidfraction*nu, U)
-  - fvc::div(voidfraction*nu*dev2(T(fvc::grad(U))))
+  - fvm::laplacian(voidfractionFluid*nu, U)
+  - fvc::div(voidfractionFluid*nu*dev2(T(fvc::grad(U))))
   + fvm::Sp(Ksl, U)
 );
 
 UEqn.relax();
 
 // eps g + Ksl Us + reactions of the explicit particle forces
-const volVectorField bodyForce("bodyForce", voidfraction*g + KslUs + fExplicit);
+const volVectorField bodyForce("bodyForce", voidfractionFluid*g + KslUs + fExplicit);
 
 if (pimple.momentumPredictor())
 {
     if (formulationA)
     {
-        solve(UEqn == bodyForce - voidfraction*fvc::grad(p));
+        solve(UEqn == bodyForce - voidfractionFluid*fvc::grad(p));
     }
     else
     {

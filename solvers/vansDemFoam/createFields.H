@@ -50,6 +50,38 @@ volScalarField voidfraction
 }
 voidfraction.oldTime();
 
+// The fluid's void fraction: the particles' (voidfraction, exact: sum of
+// particle volumes = sum of (1 - eps) V) reached at a bounded rate, at most
+// maxVoidFractionChange per CFD step and spread over the CFD steps of a
+// coupling interval (fluidVoidFraction.H). Read on a restart (old-time value
+// of the first step); a case without it starts from voidfraction.
+volScalarField voidfractionFluid
+(
+    IOobject
+    (
+        "voidfractionFluid", runTime.timeName(), mesh,
+        IOobject::NO_READ, IOobject::AUTO_WRITE
+    ),
+    voidfraction
+);
+{
+    IOobject io("voidfractionFluid", runTime.timeName(), mesh, IOobject::MUST_READ);
+    if (io.typeHeaderOk<volScalarField>(true))
+    {
+        voidfractionFluid.primitiveFieldRef() =
+            volScalarField(io, mesh).primitiveField();
+        voidfractionFluid.correctBoundaryConditions();
+    }
+}
+voidfractionFluid.oldTime();
+// A fresh start: particles found by the first coupling step were there at the
+// start time (an initial condition, not a displacement of fluid)
+bool fluidVoidFractionInitial = true;
+{
+    IOobject io("voidfractionFluid", runTime.timeName(), mesh, IOobject::NO_READ);
+    fluidVoidFractionInitial = !io.typeHeaderOk<volScalarField>(true);
+}
+
 // Fluid-particle exchange, per unit fluid mass: the implicit coefficient
 // Ksl [1/s], Ksl times the averaged particle velocity, explicit reactions
 volScalarField Ksl
@@ -78,7 +110,7 @@ volVectorField fExplicit
 surfaceScalarField phi
 (
     IOobject("phi", runTime.timeName(), mesh, IOobject::READ_IF_PRESENT, IOobject::AUTO_WRITE),
-    fvc::interpolate(voidfraction)*fvc::flux(U)
+    fvc::interpolate(voidfractionFluid)*fvc::flux(U)
 );
 
 label pRefCell = 0;

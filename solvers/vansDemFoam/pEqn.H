@@ -8,7 +8,7 @@
 {
     const volScalarField rAU("rAU", 1.0/UEqn.A());
     const surfaceScalarField rAUf("rAUf", fvc::interpolate(rAU));
-    const surfaceScalarField epsf("epsf", fvc::interpolate(voidfraction));
+    const surfaceScalarField epsf("epsf", fvc::interpolate(voidfractionFluid));
     surfaceScalarField pCoeff("pCoeff", epsf);
     if (!formulationA)
     {
@@ -33,7 +33,7 @@
         (
             fvm::laplacian(epsf*pCoeff*rAUf, p)
          ==
-            fvc::div(epsf*phiHbyA) + fvc::ddt(voidfraction)
+            fvc::div(epsf*phiHbyA) + fvc::ddt(voidfractionFluid)
         );
 
         pEqn.setReference(pRefCell, pRefValue);
@@ -42,13 +42,13 @@
         if (pimple.finalNonOrthogonalIter())
         {
             phi = epsf*phiHbyA - pEqn.flux();
-            U = HbyA + rAU*(bodyForce - (formulationA ? voidfraction*fvc::grad(p) : fvc::grad(p)));
+            U = HbyA + rAU*(bodyForce - (formulationA ? voidfractionFluid*fvc::grad(p) : fvc::grad(p)));
             U.correctBoundaryConditions();
         }
     }
 
     // Continuity error of the volume-averaged equation
-    const volScalarField contErr(fvc::ddt(voidfraction) + fvc::div(phi));
+    const volScalarField contErr(fvc::ddt(voidfractionFluid) + fvc::div(phi));
     const scalar sumLocalContErr = runTime.deltaTValue()
        *mag(contErr)().weightedAverage(mesh.V()).value();
     Info<< "time step continuity errors : sum local = " << sumLocalContErr << endl;

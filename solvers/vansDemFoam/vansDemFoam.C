@@ -43,6 +43,18 @@ int main(int argc, char *argv[])
     const scalar tStart = runTime.startTime().value();
     const scalar tEnd = runTime.endTime().value();
     clockTime wallClock;
+
+    // C_a of an addedMass model (its lower bound for Zuber), for the
+    // particle response time of couplingChecks.H
+    scalar addedMassCa = 0;
+    for (const entry& e : coupling.subDict("forceModels"))
+    {
+        if (e.isDict() && e.dict().getOrDefault<word>("type", "") == "addedMass")
+        {
+            addedMassCa = e.dict().getOrDefault<scalar>("Ca", 0.5);
+        }
+    }
+    bool responseTimeWarned = false;
     scalar lastProgress = -GREAT;
 
     Info<< "\nStarting time loop\n" << endl;
@@ -55,11 +67,14 @@ int main(int argc, char *argv[])
         {
             cloud.evolve(voidfraction, U, p, Ksl, KslUs, fExplicit);
             cloud.report();
+            #include "couplingChecks.H"
         }
+        #include "fluidVoidFraction.H"
 
         if (coupling.solveFluid())
         {
             clockTime fluidClock;
+            #include "CourantNo.H"
             while (pimple.loop())
             {
                 #include "UEqn.H"
