@@ -1,19 +1,16 @@
 """A single sphere settling in liquid at rest (cases/verification/settlingSphere,
 one-way, prescribed quiescent fluid) against the Schiller-Naumann ODE
     m dv/dt = (m - rho_f V) g - 3 pi mu d (1 + 0.15 Re^0.687) v,
-integrated here independently (RK4). Terminal velocity within 1 %, the whole
+integrated independently (RK4, scripts/settling.py). Terminal velocity within 1 %, the whole
 velocity history within 2 % of u_t, serial and on 2 ranks (the sphere falls
 across the processor boundary)."""
 from __future__ import annotations
-
-import math
 
 import numpy as np
 import pytest
 
 from foamcase import copy_case, log_numbers, run, set_entry, set_macros
-
-G = 9.81
+from scripts.settling import schiller_naumann_ode
 
 # name, d [m], rho_p, rho_f, nu, column height H, end time, DEM dt, steps per coupling,
 # expected u_t from the issue (None: from the ODE only), ranks, DEM processor grid
@@ -28,32 +25,6 @@ TABLE = [
 ]
 TOL_TERMINAL = 0.01
 TOL_HISTORY = 0.02
-
-
-def schiller_naumann_ode(d, rho_p, rho_f, nu, t_end, n=200_000):
-    """Velocity history v(t) (positive downwards) and the terminal velocity."""
-    V = math.pi / 6 * d**3
-    m = rho_p * V
-    mu = rho_f * nu
-
-    def acc(v):
-        re = abs(v) * d / nu
-        drag = 3 * math.pi * mu * d * (1 + 0.15 * re**0.687) * v
-        return ((m - rho_f * V) * G - drag) / m
-
-    dt = t_end / n
-    t = np.linspace(0, t_end, n + 1)
-    v = np.zeros(n + 1)
-    for i in range(n):
-        k1 = acc(v[i]); k2 = acc(v[i] + 0.5 * dt * k1)
-        k3 = acc(v[i] + 0.5 * dt * k2); k4 = acc(v[i] + dt * k3)
-        v[i + 1] = v[i] + dt / 6 * (k1 + 2 * k2 + 2 * k3 + k4)
-    # terminal: bisection on the force balance
-    lo, hi = 0.0, 100.0
-    for _ in range(200):
-        mid = 0.5 * (lo + hi)
-        lo, hi = (mid, hi) if acc(mid) > 0 else (lo, mid)
-    return t, v, 0.5 * (lo + hi)
 
 
 @pytest.mark.parametrize("row", TABLE, ids=[r[0] for r in TABLE])

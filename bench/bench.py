@@ -1,0 +1,505 @@
+"""bench/run: speed against error, where the time goes, scaling, peers and memory
+of vansDemFoam + libcoupling, regenerating bench/RESULTS.md and bench/results/*.png.
+
+Every number in RESULTS.md comes from the runs of one invocation. The machine is
+shared, so absolute times are noisy; ratios are taken between runs of the same
+invocation (a few seconds apart), never against stored numbers.
+"""
+from __future__ import annotations
+
+import argparse
+import datetime
+import json
+import math
+import os
+import platform
+import re
+import shutil
+import signal
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+import numpy as np
+
+ROOT = Path(__file__).resolve().parents[1]
+sys.path.insert(0, str(ROOT))
+sys.path.insert(0, str(ROOT / "tests"))
+sys.path.insert(0, str(ROOT / "tests/cases/verification"))
+
+from foamcase import copy_case, project_env, set_entry, set_macros  # noqa: E402
+from scripts.settling import schiller_naumann_ode, settling_errors  # noqa: E402
+import test_ergunBed as ergun_ref  # noqa: E402  (the Ergun reference and lattice of the test)
+
+from bench import peers, report  # noqa: E402
+
+# ----------------------------------------------------------------------------
+# running a command: wall time and peak RSS of the process tree
+
+
+class RunError(RuntimeError):
+    pass
+
+
+def timed(cmd: list[str], cwd: Path, log: str, timeout: float = 900) -> dict:
+    """Run cmd in the project environment, output to cwd/log; wall [s] and the
+    peak RSS [bytes] of the largest process of its tree (wait4's ru_maxrss)."""
+    with open(cwd / log, "w") as out:
+        t0 = time.perf_counter()
+        proc = subprocess.Popen(cmd, cwd=cwd, env=ENV, stdout=out, stderr=subprocess.STDOUT,
+                                start_new_session=True)
+        while True:
+            pid, status, ru = os.wait4(proc.pid, os.WNOHANG)
+            if pid:
+                break
+            if time.perf_counter() - t0 > timeout:
+                os.killpg(proc.pid, signal.SIGKILL)
+                pid, status, ru = os.wait4(proc.pid, 0)
+                break
+            time.sleep(0.02)
+        wall = time.perf_counter() - t0
+    rc = os.waitstatus_to_exitcode(status)
+    proc.returncode = rc
+    if rc != 0:
+        tail = (cwd / log).read_text()[-2500:]
+        raise RunError(f"{' '.join(cmd)} failed in {cwd} (exit {rc}):\n{tail}")
+    return {"wall": wall, "rss": ru.ru_maxrss * 1024}
+
+
+def run_solver(case: Path, ranks: int, solver: str = "vansDemFoam") -> dict:
+    """blockMesh (+ decomposePar), then the solver, timed alone."""
+    (case / "dem/out").mkdir(parents=True, exist_ok=True)
+    timed(["blockMesh"], case, "log.blockMesh")
+    if ranks > 1:
+        timed(["decomposePar", "-force"], case, "log.decomposePar")
+        res = timed(["mpirun", "-np", str(ranks), solver, "-parallel"], case, f"log.{solver}")
+    else:
+        res = timed([solver], case, f"log.{solver}")
+    res["log"] = (case / f"log.{solver}").read_text()
+    return res
+
+
+_NUM = r"([-+0-9.eE]+)"
+
+
+def timing_summary(log: str) -> dict:
+    """The 'Timing summary' block of vansDemFoam: stage -> seconds."""
+    m = re.search(r"Timing summary \(wall " + _NUM + r" s\):(.*?)DEM throughput: " + _NUM, log, re.S)
+    if not m:
+        raise RunError("no Timing summary in the log")
+    out = {"loop": float(m.group(1)), "throughput": float(m.group(3))}
+    for name, sec in re.findall(r"^\s+([A-Za-z ]+?): " + _NUM + r" s \(", m.group(2), re.M):
+        out[name.split(" (")[0].strip()] = float(sec)
+    out["coupling"] = float(re.search(r"coupling \(.*?\): " + _NUM, m.group(2)).group(1))
+    return out
+
+
+# ----------------------------------------------------------------------------
+# speed against error: settling sphere (prescribedFluid, one-way)
+
+SETTLE = dict(d=1e-3, rho_p=2500.0, rho_f=1000.0, nu=1e-6, W=0.01, H=0.04, t_end=0.15)
+SETTLE_BASE = dict(dt=1e-5, spc=20, n=2, model="centre", drag="SchillerNaumann", ranks=1)
+_ODE = {}
+
+
+def settle_ref():
+    if "ref" not in _ODE:
+        s = SETTLE
+        _ODE["ref"] = schiller_naumann_ode(s["d"], s["rho_p"], s["rho_f"], s["nu"], s["t_end"])
+    return _ODE["ref"]
+
+
+def settling_run(work: Path, tag: str, dt, spc, n, model, drag, ranks) -> dict:
+    s = SETTLE
+    case = copy_case("verification/settlingSphere", work / tag)
+    cp = "constant/couplingProperties"
+    set_entry(case, cp, "dem/timeStep", dt)
+    set_entry(case, cp, "dem/stepsPerCoupling", spc)
+    set_entry(case, cp, "dem/variables/printEvery", max(1, round(5e-4 / dt)))
+    set_entry(case, cp, "voidFractionModel", model)
+    set_entry(case, cp, "forceModels/drag/type", drag)
+    bm = case / "system/blockMeshDict"
+    bm.write_text(re.sub(r"\(2 2 8\)", f"({n} {n} {4 * n})", bm.read_text()))
+    set_entry(case, "system/controlDict", "endTime", s["t_end"])
+    set_entry(case, "system/controlDict", "deltaT", dt * spc)
+    set_entry(case, "system/controlDict", "writeInterval", s["t_end"])
+    res = run_solver(case, ranks)
+    data = np.loadtxt(case / "dem/out/particle.txt")
+    term, hist = settling_errors(data[:, 0], -data[:, 1], settle_ref())
+    ts = timing_summary(res["log"])
+    return dict(case="settling", knob=None, dt=dt, spc=spc, cells_per_d=s["d"] * n / s["W"],
+                model=model, drag=drag, ranks=ranks, error=hist, terminal_error=term,
+                loop=ts["loop"], wall=res["wall"], rss=res["rss"])
+
+
+def attempt(fn, work, tag, **p) -> dict:
+    """One run of a sweep; a failed run is a row too (error inf, the solver's reason)."""
+    try:
+        return fn(work, tag, **p)
+    except RunError as e:
+        m = re.search(r"FOAM FATAL ERROR:\s*\n(.*)", str(e))
+        why = (m.group(1) if m else str(e).splitlines()[0])[:160]
+        print(f"  {tag} failed: {why}", flush=True)
+        return dict(p, case=None, knob=None, error=float("inf"), terminal_error=float("inf"),
+                    loop=float("nan"), wall=float("nan"), rss=0, failed=why)
+
+
+def settling_sweep(work: Path, quick: bool) -> list[dict]:
+    b = SETTLE_BASE
+    if quick:
+        knobs = {
+            "DEM time step": [dict(dt=2e-5, spc=10)],
+            "coupling interval": [dict(spc=100)],
+            "cells per diameter": [dict(n=4)],
+            "void fraction model": [dict(model="bigParticle")],
+            "drag model": [dict(drag="DiFelice")],
+            "ranks": [],
+        }
+    else:
+        knobs = {
+            # the coupling interval dt*spc held at 2e-4 s
+            "DEM time step": [dict(dt=dt, spc=round(2e-4 / dt)) for dt in (2e-6, 5e-6, 2e-5, 5e-5)],
+            "coupling interval": [dict(spc=s) for s in (5, 10, 50, 100, 200)],
+            "cells per diameter": [dict(n=n) for n in (1, 4, 5)]
+                                  + [dict(n=n, model="bigParticle") for n in (4, 5, 10)],
+            "void fraction model": [dict(model="divided"), dict(model="bigParticle")],
+            "drag model": [dict(drag=d) for d in ("DiFelice", "Beetstra", "GidaspowErgunWenYu")],
+            "ranks": [dict(ranks=2)],
+        }
+    rows = []
+    r = settling_run(work, "settle-base", **b)     # the baseline must run
+    r["knob"] = "baseline"
+    rows.append(r)
+    i = 0
+    for knob, variants in knobs.items():
+        for v in variants:
+            i += 1
+            p = dict(b, **v)
+            r = attempt(settling_run, work, f"settle-{i}", **p)
+            r.update(knob=knob, case="settling", cells_per_d=SETTLE["d"] * p["n"] / SETTLE["W"])
+            rows.append(r)
+    return rows
+
+
+# ----------------------------------------------------------------------------
+# speed against error: Ergun fixed bed (frozenParticles)
+
+ERGUN_BASE = dict(nx=4, model="centre", drag="GidaspowErgunWenYu", ranks=1, U=0.01)
+
+
+def ergun_run(work: Path, tag: str, nx, model, drag, ranks, U) -> dict:
+    from foamlib import FoamFieldFile
+    e = ergun_ref
+    case = copy_case("verification/ergunBed", work / tag)
+    nz = 2 * nx
+    set_macros(case, "system/blockMeshDict", {"L": e.L, "W": e.W, "nx": nx, "nz": nz})
+    set_entry(case, "constant/couplingProperties", "voidFractionModel", model)
+    set_entry(case, "constant/couplingProperties", "forceModels/drag/type", drag)
+    set_entry(case, "constant/transportProperties", "rho", e.RHO)
+    set_entry(case, "constant/transportProperties", "nu", e.NU)
+    set_entry(case, "0/U", "boundaryField/inlet/value", f"uniform (0 0 {U / e.EPS!r})")
+    set_entry(case, "system/controlDict", "writePrecision", 15)
+    res = run_solver(case, ranks)
+    if ranks > 1:
+        timed(["reconstructPar", "-latestTime"], case, "log.reconstructPar")
+    p = np.asarray(FoamFieldFile(case / "0.03/p").internal_field, float)
+    pz = p.reshape(nz, nx * nx).mean(axis=1)
+    z = (np.arange(nz) + 0.5) * e.L / nz
+    dp_sim = -np.polyfit(z, pz, 1)[0] * e.RHO * e.L
+    dp_ref = e.ergun(U) * e.L
+    ts = timing_summary(res["log"])
+    return dict(case="ergun", knob=None, dt=None, spc=None, cells_per_d=e.D * nx / e.W,
+                model=model, drag=drag, ranks=ranks, error=abs(dp_sim - dp_ref) / dp_ref,
+                dp_sim=dp_sim, dp_ref=dp_ref, loop=ts["loop"], wall=res["wall"], rss=res["rss"])
+
+
+def ergun_sweep(work: Path, quick: bool) -> list[dict]:
+    b = ERGUN_BASE
+    if quick:
+        knobs = {"cells per diameter": [dict(nx=8)], "void fraction model": [dict(model="divided")],
+                 "drag model": [dict(drag="Beetstra")], "ranks": []}
+    else:
+        knobs = {
+            "cells per diameter": [dict(nx=2), dict(nx=8), dict(nx=8, model="bigParticle"),
+                                   dict(nx=16, model="bigParticle")],
+            "void fraction model": [dict(model="divided"), dict(model="bigParticle"),
+                                    dict(nx=8, model="divided")],
+            "drag model": [dict(drag="Beetstra"), dict(drag="DiFelice")],
+            "ranks": [dict(ranks=2)],
+        }
+    r = ergun_run(work, "ergun-base", **b)
+    r["knob"] = "baseline"
+    rows = [r]
+    i = 0
+    for knob, variants in knobs.items():
+        for v in variants:
+            i += 1
+            p = dict(b, **v)
+            r = attempt(ergun_run, work, f"ergun-{i}", **p)
+            r.update(knob=knob, case="ergun", cells_per_d=ergun_ref.D * p["nx"] / ergun_ref.W)
+            rows.append(r)
+    return rows
+
+
+# ----------------------------------------------------------------------------
+# the bed: a packed lattice of beads at rest in a closed box of water (coupled),
+# built from cases/smokeBox; the timing, scaling, memory and standalone cases
+
+BED_D, BED_S = 1e-3, 1.0005e-3          # bead diameter; lattice spacing (touching)
+BED_DT = 2e-6
+# air, not water: with water the solver's explicit-drag check (interval <= 2 x the
+# particle response time it computes for the dense bed, 3.9e-6 s) allows only 3 DEM
+# steps per coupling; in air 50-100 pass
+BED_RHO_F, BED_NU_F = 1.2, 1.5e-5
+
+INSERT = """# bench: a simple-cubic lattice of nLayers layers of touching beads on the floor
+lattice         sc ${s} origin 0.5 0.5 0.5
+region          bed block ${mesh_xmin} ${mesh_xmax} ${mesh_ymin} ${mesh_ymax} ${mesh_zmin} $(v_mesh_zmin+v_nLayers*v_s) units box
+create_atoms    1 region bed units box
+set             group all diameter ${dp} density ${rhop}
+"""
+
+
+def bed_geometry(nlat: int, layers: int, cell_d: float):
+    W = nlat * BED_S
+    H = 2 * layers * BED_S
+    nx = max(1, round(W / (cell_d * BED_D)))
+    nz = max(1, round(H / (cell_d * BED_D)))
+    return W, H, nx, nz
+
+
+def bed_variables(nlat, layers, cell_d, spc, procs=(1, 1, 1)) -> dict:
+    W, H, nx, nz = bed_geometry(nlat, layers, cell_d)
+    return {"dt_dem": repr(BED_DT), "couple_every": str(spc), "rho_f": repr(BED_RHO_F),
+            "nu_f": repr(BED_NU_F),
+            "g_mag": "9.81", "g_x": "0", "g_y": "0", "g_z": "-1",
+            "mesh_xmin": "0", "mesh_ymin": "0", "mesh_zmin": "0",
+            "mesh_xmax": repr(W), "mesh_ymax": repr(W), "mesh_zmax": repr(H),
+            "procs_x": str(procs[0]), "procs_y": str(procs[1]), "procs_z": str(procs[2]),
+            "dp": repr(BED_D), "rhop": "2500", "nParticles": "0", "dumpEvery": "100000000",
+            "s": repr(BED_S), "nLayers": str(layers), "restart": "0", "restartFile": "none"}
+
+
+def bed_case(work: Path, tag: str, nlat, layers, cell_d, spc, model, ncoupl) -> Path:
+    case = copy_case("smokeBox", work / tag)
+    W, H, nx, nz = bed_geometry(nlat, layers, cell_d)
+    (case / "system/blockMeshDict").write_text(f"""FoamFile {{ version 2.0; format ascii; class dictionary; object blockMeshDict; }}
+vertices ( (0 0 0) ({W!r} 0 0) ({W!r} {W!r} 0) (0 {W!r} 0) (0 0 {H!r}) ({W!r} 0 {H!r}) ({W!r} {W!r} {H!r}) (0 {W!r} {H!r}) );
+blocks ( hex (0 1 2 3 4 5 6 7) ({nx} {nx} {nz}) simpleGrading (1 1 1) );
+boundary ( walls {{ type wall; faces ( (0 3 2 1) (4 5 6 7) (0 4 7 3) (2 6 5 1) (1 5 4 0) (3 7 6 2) ); }} );
+""")
+    (case / "dem/insert.liggghts").write_text(INSERT)
+    # the bed's void fraction as the initial field (the solver reads 0/voidfraction
+    # if present), so the fluid does not have to be displaced by the bed appearing:
+    # eps of the lattice times the share of each cell layer inside the bed
+    eps_bed = 1 - math.pi * BED_D**3 / (6 * BED_S**3)
+    dz, top = H / nz, layers * BED_S
+    share = np.clip((top - np.arange(nz) * dz) / dz, 0, 1)
+    eps_z = 1 - (1 - eps_bed) * share
+    vals = "\n".join(repr(float(e)) for e in np.repeat(eps_z, nx * nx))
+    (case / "0/voidfraction").write_text(
+        "FoamFile { version 2.0; format ascii; class volScalarField; object voidfraction; }\n"
+        "dimensions [0 0 0 0 0 0 0];\n"
+        f"internalField nonuniform List<scalar> {nx * nx * nz}\n(\n{vals}\n);\n"
+        "boundaryField { walls { type zeroGradient; } }\n")
+    cp = "constant/couplingProperties"
+    v = bed_variables(nlat, layers, cell_d, spc)
+    set_entry(case, cp, "dem/variables", "{ " + " ".join(
+        f"{k} {v[k]};" for k in ("dp", "rhop", "nParticles", "dumpEvery", "s", "nLayers")) + " }")
+    set_entry(case, cp, "dem/timeStep", BED_DT)
+    set_entry(case, "constant/transportProperties", "rho", BED_RHO_F)
+    set_entry(case, "constant/transportProperties", "nu", BED_NU_F)
+    set_entry(case, cp, "dem/stepsPerCoupling", spc)
+    set_entry(case, cp, "voidFractionModel", model)
+    set_entry(case, "system/controlDict", "deltaT", BED_DT * spc)
+    set_entry(case, "system/controlDict", "endTime", BED_DT * spc * ncoupl)
+    set_entry(case, "system/controlDict", "writeInterval", 100000)
+    set_entry(case, "system/decomposeParDict", "coeffs/n", "(2 1 1)")
+    return case
+
+
+_BED_CACHE: dict = {}
+
+
+def bed_run(work: Path, nlat, layers=10, cell_d=2.0, spc=50, model="divided", ncoupl=20,
+            ranks=1) -> dict:
+    key = (nlat, layers, cell_d, spc, model, ncoupl, ranks)
+    if key in _BED_CACHE:
+        return _BED_CACHE[key]
+    tag = f"bed-{nlat}-{layers}-{cell_d}-{spc}-{model}-{ncoupl}-np{ranks}"
+    case = bed_case(work, tag, nlat, layers, cell_d, spc, model, ncoupl)
+    res = run_solver(case, ranks)
+    ts = timing_summary(res["log"])
+    W, H, nx, nz = bed_geometry(nlat, layers, cell_d)
+    natoms = int(re.findall(r"of DEM atoms (\d+)", res["log"])[-1])
+    out = dict(nlat=nlat, layers=layers, cell_d=cell_d, spc=spc, model=model, ncoupl=ncoupl,
+               ranks=ranks, particles=natoms, cells=nx * nx * nz, steps=spc * ncoupl,
+               wall=res["wall"], rss=res["rss"], timing=ts, case=str(case))
+    _BED_CACHE[key] = out
+    return out
+
+
+def liggghts_alone(work: Path, nlat, layers=10, cell_d=2.0, spc=50, ncoupl=20,
+                   segmented=False) -> dict:
+    """The bed's LIGGGHTS input run by LIGGGHTS alone, with the variables libcoupling
+    defines: one `run N` (or, segmented, ncoupl x `run spc` as the coupled run does)."""
+    tag = f"alone-{nlat}-{layers}-{cell_d}-{spc}-{ncoupl}-{'seg' if segmented else 'one'}"
+    if tag in _BED_CACHE:
+        return _BED_CACHE[tag]
+    case = copy_case("smokeBox", work / tag)
+    (case / "dem/insert.liggghts").write_text(INSERT)
+    (case / "dem/out").mkdir(parents=True, exist_ok=True)
+    runs = (f"run {spc}\n" * ncoupl) if segmented else f"run {spc * ncoupl}\n"
+    (case / "in.alone").write_text("include dem/in.liggghts\n" + runs)
+    args = ["liggghts", "-in", "in.alone", "-log", "log.alone", "-screen", "screen.alone"]
+    for k, v in bed_variables(nlat, layers, cell_d, spc).items():
+        args += ["-var", k, v]
+    res = timed(args, case, "out.alone")
+    log = (case / "log.alone").read_text()
+    loops = re.findall(r"Loop time of " + _NUM + r" on \d+ procs for (\d+) steps with (\d+) atoms", log)
+    loop = sum(float(l[0]) for l in loops)
+    steps = sum(int(l[1]) for l in loops)
+    atoms = int(loops[-1][2])
+    out = dict(loop=loop, steps=steps, atoms=atoms, throughput=steps * atoms / loop,
+               wall=res["wall"], rss=res["rss"])
+    _BED_CACHE[tag] = out
+    return out
+
+
+# ----------------------------------------------------------------------------
+# peers on the settling sphere
+
+
+def peer_run(work: Path, solver: str) -> dict:
+    s = SETTLE
+    case = work / f"peer-{solver}"
+    shutil.rmtree(case, ignore_errors=True)
+    peers.write_settling_case(case, solver, s["d"], s["rho_p"], s["rho_f"], s["nu"], s["W"],
+                              s["H"], 2, s["t_end"], 2e-4, 0.005)
+    if solver == "MPPICFoam":
+        # MPPICFoam applies the drag only with a two-way coupled cloud (tried: one-way
+        # it falls freely); one bead in 1.25e-7 m^3 cells barely moves the water
+        p = case / "constant/kinematicCloudProperties"
+        p.write_text(p.read_text().replace("coupled         false", "coupled         true"))
+    timed(["blockMesh"], case, "log.blockMesh")
+    res = timed([solver], case, f"log.{solver}")
+    t, v = peers.parcel_history(case)
+    term, hist = settling_errors(t, v, settle_ref())
+    log = (case / f"log.{solver}").read_text()
+    exe = [float(x) for x in re.findall(r"ExecutionTime = " + _NUM, log)]
+    return dict(solver=solver, error=hist, terminal_error=term, wall=res["wall"],
+                loop=exe[-1] if exe else float("nan"), rss=res["rss"], samples=len(t))
+
+
+# ----------------------------------------------------------------------------
+
+
+def machine_info() -> dict:
+    model = "unknown"
+    for line in Path("/proc/cpuinfo").read_text().splitlines():
+        if line.startswith("model name"):
+            model = line.split(":", 1)[1].strip()
+            break
+    def out(cmd):
+        try:
+            return subprocess.run(cmd, capture_output=True, text=True, env=ENV, cwd=ROOT,
+                                  timeout=30).stdout.strip()
+        except Exception:
+            return ""
+    commit = out(["git", "rev-parse", "--short", "HEAD"])
+    dirty = out(["git", "status", "--porcelain", "--untracked-files=no"])
+    lig = re.search(r"LIGGGHTS \(Version ([^)]*)\)", out(["bash", "-c", "echo | liggghts -log none"]))
+    load = os.getloadavg()
+    return dict(nproc=os.cpu_count(), cpu=model, date=datetime.datetime.now().astimezone()
+                .strftime("%Y-%m-%d %H:%M %Z"), commit=commit + (" (+ local changes)" if dirty else ""),
+                openfoam=ENV.get("WM_PROJECT_VERSION", "?"),
+                liggghts=lig.group(1) if lig else "3.8.0 (Debian)",
+                os=platform.platform(), python=platform.python_version(), load=load)
+
+
+def main(argv=None) -> int:
+    global ENV
+    ap = argparse.ArgumentParser(prog="bench/run", description=__doc__.split("\n\n")[0])
+    ap.add_argument("--quick", action="store_true", help="tiny sizes (CI smoke test, < 5 min)")
+    ap.add_argument("--out", type=Path, default=ROOT / "bench",
+                    help="where RESULTS.md, results/ and work/ go (default bench/)")
+    ap.add_argument("--keep", action="store_true", help="keep the case folders (out/work)")
+    args = ap.parse_args(argv)
+    ENV = project_env()
+    out = args.out.resolve()
+    work = out / "work"
+    shutil.rmtree(work, ignore_errors=True)
+    work.mkdir(parents=True)
+    (out / "results").mkdir(parents=True, exist_ok=True)
+    for old in (out / "results").glob("*.png"):
+        old.unlink()
+    t_start = time.perf_counter()
+    R: dict = {"quick": args.quick, "machine": machine_info(),
+               "command": "bench/run" + (" --quick" if args.quick else "")
+               + (f" --out {args.out}" if args.out.resolve() != (ROOT / "bench").resolve() else "")}
+    stamp = lambda msg: print(f"[{time.perf_counter() - t_start:7.1f} s] {msg}", flush=True)
+    q = args.quick
+
+    stamp("speed against error: settling sphere")
+    R["settling"] = settling_sweep(work, q)
+    stamp("speed against error: Ergun bed")
+    R["ergun"] = ergun_sweep(work, q)
+
+    stamp("peers: DPMFoam, MPPICFoam on the settling sphere")
+    R["peers"] = [peer_run(work, s) for s in ("DPMFoam", "MPPICFoam")]
+
+    # where the time goes: the bed at the reference size, coupling interval varied
+    ref_nlat, ncoupl = (14, 10) if q else (44, 20)      # 1,960 / 19,360 beads
+    stamp(f"where the time goes: bed {ref_nlat}^2 x 10")
+    spcs = (10, 50) if q else (10, 25, 50, 100)
+    R["stages"] = [bed_run(work, ref_nlat, spc=spc, ncoupl=max(2, ncoupl * 50 // spc))
+                   for spc in spcs]
+    R["alone"] = {"one": liggghts_alone(work, ref_nlat, spc=50, ncoupl=ncoupl),
+                  "segmented": liggghts_alone(work, ref_nlat, spc=50, ncoupl=ncoupl,
+                                              segmented=True)}
+    R["stages_ref_spc"] = 50
+
+    stamp("scaling: particles")
+    nlats = (10, 18) if q else (10, 18, 32, 44, 100)       # 1e3 ... 1e5 beads
+    R["failures"] = []
+
+    def safe(label, fn, *a, **k):
+        try:
+            return fn(*a, **k)
+        except RunError as e:
+            m = re.search(r"FATAL (?:IO )?ERROR:\s*\n(.*)", str(e))
+            R["failures"].append((label, (m.group(1) if m else str(e).splitlines()[0])[:200]))
+            print(f"  {label} failed", flush=True)
+            return None
+
+    R["scale_particles"] = []
+    for nl in nlats:
+        r = safe(f"bed {nl}^2 x 10", bed_run, work, nl, ncoupl=ncoupl)
+        a = safe(f"LIGGGHTS alone {nl}^2 x 10", liggghts_alone, work, nl, ncoupl=ncoupl)
+        if r and a:
+            R["scale_particles"].append(dict(r, alone=a))
+    stamp("scaling: cells")
+    cell_nlat = 10 if q else 32
+    cds = (4.0, 2.0, 1.0) if q else (4.0, 2.0, 1.0, 0.5)
+    R["scale_cells"] = [r for cd in cds if (r := safe(
+        f"bed {cell_nlat}^2 x 10, cells {cd} d", bed_run, work, cell_nlat, cell_d=cd,
+        model="bigParticle", ncoupl=ncoupl))]
+    stamp("scaling: 1 vs 2 ranks")
+    rk_nlat = 14 if q else 32
+    R["ranks"] = [bed_run(work, rk_nlat, ncoupl=ncoupl, ranks=n) for n in (1, 2)]
+
+    R["elapsed"] = time.perf_counter() - t_start
+    stamp("report")
+    (out / "results/results.json").write_text(json.dumps(R, indent=1, default=str))
+    report.write(R, out)
+    if not args.keep:
+        shutil.rmtree(work, ignore_errors=True)
+    stamp(f"done: {out / 'RESULTS.md'}")
+    return 0
+
+
+ENV: dict = {}
+
+if __name__ == "__main__":
+    sys.exit(main())

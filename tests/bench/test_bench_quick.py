@@ -1,0 +1,41 @@
+"""bench/run --quick runs end to end: every section produced finite numbers and
+RESULTS.md with its PNGs. Never asserts a speed (the machine is shared)."""
+from __future__ import annotations
+
+import json
+import math
+import subprocess
+from pathlib import Path
+
+PROJECT = Path(__file__).resolve().parents[2]
+
+
+def _finite(x) -> bool:
+    return isinstance(x, (int, float)) and math.isfinite(x)
+
+
+def test_bench_quick(tmp_path):
+    proc = subprocess.run([str(PROJECT / "bench/run"), "--quick", "--out", str(tmp_path)],
+                          capture_output=True, text=True, timeout=600)
+    assert proc.returncode == 0, proc.stdout[-3000:] + proc.stderr[-3000:]
+    text = (tmp_path / "RESULTS.md").read_text()
+    for heading in ("Speed against error", "Where the time goes", "Scaling", "Peers", "Memory"):
+        assert heading in text
+    assert "bench/run --quick" in text and "nan" not in text.lower().replace("nano", "")
+    for png in ("pareto.png", "stages.png", "scaling.png"):
+        assert (tmp_path / "results" / png).stat().st_size > 1000
+    R = json.loads((tmp_path / "results/results.json").read_text())
+    base = R["settling"][0]
+    assert base["knob"] == "baseline" and _finite(base["error"]) and base["error"] < 0.02
+    assert _finite(R["ergun"][0]["error"]) and R["ergun"][0]["error"] < 0.02
+    for r in R["settling"] + R["ergun"]:
+        assert r.get("failed") or (_finite(r["error"]) and _finite(r["loop"]) and r["loop"] > 0)
+    for p in R["peers"]:
+        assert _finite(p["error"]) and _finite(p["wall"])
+    for r in R["stages"] + R["scale_particles"] + R["scale_cells"] + R["ranks"]:
+        t = r["timing"]
+        assert all(_finite(t[k]) and t[k] >= 0 for k in ("loop", "DEM", "coupling", "throughput"))
+        assert r["particles"] > 0 and r["rss"] > 0
+    assert len(R["scale_particles"]) >= 2 and len(R["ranks"]) == 2
+    for a in R["alone"].values():
+        assert _finite(a["throughput"]) and a["throughput"] > 0
