@@ -34,7 +34,7 @@ def run(cmd: list[str] | str, cwd: Path, timeout: float = 600,
     """Run a command in the project environment; output captured as text."""
     proc = subprocess.run(
         cmd, cwd=cwd, env=project_env(), shell=isinstance(cmd, str),
-        capture_output=True, text=True, timeout=timeout,
+        capture_output=True, text=True, encoding="utf-8", errors="replace", timeout=timeout,
     )
     if check and proc.returncode != 0:
         raise AssertionError(

@@ -20,6 +20,14 @@ namespace
         std::string line;
         while (std::getline(in, line))
         {
+            // a file cut off mid-write may end in garbage: keep it printable
+            for (char& ch : line)
+            {
+                if (static_cast<unsigned char>(ch) < 32 || static_cast<unsigned char>(ch) > 126)
+                {
+                    ch = '?';
+                }
+            }
             tail.push_back(line);
             if (tail.size() > 15) tail.pop_front();
         }

@@ -23,6 +23,7 @@ Foam::particleCloud::particleCloud
     nOwnHeld_(0),
     gathered_(false),
     volumeError_(0),
+    clippedFraction_(0),
     momentumError_(Zero),
     nFloored_(0),
     nMisfits_(0),
@@ -173,6 +174,7 @@ void Foam::particleCloud::computeVoidFraction(volScalarField& eps)
 
     scalarField& e = eps.primitiveFieldRef();
     scalar sumSolid = 0;
+    scalar clipped = 0;
     label nFloored = 0;
     forAll(e, c)
     {
@@ -180,6 +182,7 @@ void Foam::particleCloud::computeVoidFraction(volScalarField& eps)
         sumSolid += (1 - e[c])*V[c];
         if (e[c] < control_.voidFractionFloor())
         {
+            clipped += (control_.voidFractionFloor() - e[c])*V[c];
             e[c] = control_.voidFractionFloor();
             ++nFloored;
         }
@@ -188,6 +191,8 @@ void Foam::particleCloud::computeVoidFraction(volScalarField& eps)
 
     reduce(sumVp, sumOp<scalar>());
     reduce(sumSolid, sumOp<scalar>());
+    reduce(clipped, sumOp<scalar>());
+    clippedFraction_ = sumVp > 0 ? clipped/sumVp : 0;
     nFloored_ = returnReduce(nFloored, sumOp<label>());
     volumeError_ = sumVp > 0 ? mag(sumVp - sumSolid)/sumVp : 0;
 }
@@ -440,6 +445,7 @@ void Foam::particleCloud::report() const
         << ", volume error " << volumeError_
         << ", momentum error " << mag(momentumError_)
         << ", floored cells " << nFloored_
+        << " (clipped " << clippedFraction_ << " of the particle volume)"
         << ", time locate " << timers_.last(stageTimers::locate)
         << " s, exchange " << timers_.last(stageTimers::exchange)
         << " s, void fraction " << timers_.last(stageTimers::voidFraction)

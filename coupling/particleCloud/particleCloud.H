@@ -66,6 +66,7 @@ class particleCloud
 
     // Diagnostics of the last step
     scalar volumeError_;
+    scalar clippedFraction_;     //!< particle volume the floor removed, relative
     vector momentumError_;
     label nFloored_;
     label nMisfits_;
