@@ -60,7 +60,10 @@ Foam::liggghtsEngine::liggghtsEngine
     tag_(nullptr), force_(nullptr)
 {
     const Time& runTime = mesh.time();
-    const fileName input = runTime.globalPath()/inputFile_;
+    // $VARIABLES allowed (an input shared by scenes lives outside the case)
+    inputFile_.expand();
+    const fileName input =
+        inputFile_.isAbsolute() ? inputFile_ : runTime.globalPath()/inputFile_;
 
     // A run that starts from a written time continues from its checkpoint;
     // a written time without a complete one was cut off while writing
