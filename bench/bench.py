@@ -335,7 +335,7 @@ def bed_run(work: Path, nlat, layers=10, cell_d=2.0, spc=50, model="divided", nc
     natoms = int(re.findall(r"of DEM atoms (\d+)", res["log"])[-1])
     out = dict(nlat=nlat, layers=layers, cell_d=cell_d, spc=spc, model=model, ncoupl=ncoupl,
                ranks=ranks, particles=natoms, cells=nx * nx * nz, steps=spc * ncoupl,
-               wall=res["wall"], rss=res["rss"], timing=ts, case=str(case))
+               wall=res["wall"], rss=res["rss"], timing=ts, case=f"{case.parent.name}/{case.name}")   # relative: no machine paths in results
     _BED_CACHE[key] = out
     return out
 
