@@ -92,7 +92,8 @@ def test_kill_and_restart_matches_uninterrupted(tmp_path, ranks):
     run(["./Allrun", *par], cwd=ref)
 
     case = prepare(tmp_path, "killed")
-    at = random.Random().randint(2 * EVERY + 5, STEPS - 10)
+    # leave the run time to be killed before its end (the log arrives in buffered chunks)
+    at = random.Random().randint(2 * EVERY + 5, STEPS - 60)
     rc = run_and_kill(case, par, at)
     assert rc == -signal.SIGKILL, f"the run was not killed (exit {rc}); raise STEPS"
     # the checkpoint being written when killed would have no marker: make
