@@ -1,6 +1,5 @@
 #include "BeetstraDrag.H"
 #include "addToRunTimeSelectionTable.H"
-#include "mathematicalConstants.H"
 
 namespace Foam
 {
@@ -17,7 +16,7 @@ Foam::BeetstraDrag::BeetstraDrag
     const vector& g
 )
 :
-    forceModel(name, dict, control, g)
+    normalisedDrag(name, dict, control, g)
 {}
 
 
@@ -34,15 +33,6 @@ Foam::scalar Foam::BeetstraDrag::F(const scalar eps, const scalar Re)
        *(1/eps + 3*eps*phi + 8.4*Foam::pow(Re, -0.343))
        /(1 + Foam::pow(10.0, 3*phi)*Foam::pow(Re, -0.5*(1 + 4*phi)));
     return lowRe + inertial;
-}
-
-
-void Foam::BeetstraDrag::add(const particleSample& s, particleForce& f) const
-{
-    const scalar rho = control_.rhoFluid();
-    const scalar mu = rho*control_.nuFluid();
-    const scalar Re = rho*s.eps*mag(s.Uf - s.v)*s.d/mu;
-    f.beta += 3*constant::mathematical::pi*mu*s.d*s.eps*F(s.eps, Re);
 }
 
 

@@ -12,14 +12,14 @@
 #ifndef BeetstraDrag_H
 #define BeetstraDrag_H
 
-#include "forceModel.H"
+#include "normalisedDrag.H"
 
 namespace Foam
 {
 
 class BeetstraDrag
 :
-    public forceModel
+    public normalisedDrag
 {
 
 public:
@@ -34,9 +34,12 @@ public:
         const vector& g
     );
 
-    void add(const particleSample& s, particleForce& f) const override;
-
     word description() const override;
+
+    scalar normalisedForce(const scalar eps, const scalar Re) const override
+    {
+        return F(eps, Re);
+    }
 
     //- The normalised drag F(eps, Re)
     static scalar F(const scalar eps, const scalar Re);

@@ -1,6 +1,5 @@
 #include "DiFeliceDrag.H"
 #include "addToRunTimeSelectionTable.H"
-#include "mathematicalConstants.H"
 
 namespace Foam
 {
@@ -17,7 +16,7 @@ Foam::DiFeliceDrag::DiFeliceDrag
     const vector& g
 )
 :
-    forceModel(name, dict, control, g)
+    normalisedDrag(name, dict, control, g)
 {}
 
 
@@ -29,15 +28,6 @@ Foam::scalar Foam::DiFeliceDrag::F(const scalar eps, const scalar Re)
     const scalar Cd = sqr(0.63 + 4.8/Foam::sqrt(Rs));
     const scalar chi = 3.7 - 0.65*Foam::exp(-0.5*sqr(1.5 - Foam::log10(Rs)));
     return Cd*Rs*Foam::pow(eps, 1 - chi)/24;
-}
-
-
-void Foam::DiFeliceDrag::add(const particleSample& s, particleForce& f) const
-{
-    const scalar rho = control_.rhoFluid();
-    const scalar mu = rho*control_.nuFluid();
-    const scalar Re = rho*s.eps*mag(s.Uf - s.v)*s.d/mu;
-    f.beta += 3*constant::mathematical::pi*mu*s.d*s.eps*F(s.eps, Re);
 }
 
 

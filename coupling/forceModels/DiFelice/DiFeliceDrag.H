@@ -9,14 +9,14 @@
 #ifndef DiFeliceDrag_H
 #define DiFeliceDrag_H
 
-#include "forceModel.H"
+#include "normalisedDrag.H"
 
 namespace Foam
 {
 
 class DiFeliceDrag
 :
-    public forceModel
+    public normalisedDrag
 {
 
 public:
@@ -31,9 +31,12 @@ public:
         const vector& g
     );
 
-    void add(const particleSample& s, particleForce& f) const override;
-
     word description() const override;
+
+    scalar normalisedForce(const scalar eps, const scalar Re) const override
+    {
+        return F(eps, Re);
+    }
 
     //- beta/(3 pi mu d eps), the drag normalised like Beetstra's F
     static scalar F(const scalar eps, const scalar Re);
