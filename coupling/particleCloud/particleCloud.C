@@ -261,26 +261,15 @@ void Foam::particleCloud::computeForces
     const bool divideByEps =
         control_.formulation() == couplingControl::formulationType::B;
 
-    // Only the fields a selected model reads are computed
-    const volVectorField gradP
-    (
-        "gradP",
-        (needs_ & sampleGradP) ? fvc::grad(p)
-      : volVectorField::New("gradP", mesh_, dimensionedVector(p.dimensions()/dimLength, Zero))
-    );
+    // Only the fields a selected model reads are computed and sampled
     const dimensionedScalar nu("nu", dimViscosity, control_.nuFluid());
-    const volVectorField divTau
-    (
-        "divTau",
-        (needs_ & sampleDivTau) ? fvc::laplacian(nu, U)
-      : volVectorField::New("divTau", mesh_, dimensionedVector(dimAcceleration, Zero))
-    );
-    const volVectorField DUDt
-    (
-        "DUDt",
-        (needs_ & sampleDUDt) ? fvc::ddt(U) + (U & fvc::grad(U))
-      : volVectorField::New("DUDt", mesh_, dimensionedVector(dimAcceleration, Zero))
-    );
+    tmp<volVectorField> tgradP, tdivTau, tDUDt;
+    if (needs_ & sampleGradP) tgradP = fvc::grad(p);
+    if (needs_ & sampleDivTau) tdivTau = fvc::laplacian(nu, U);
+    if (needs_ & sampleDUDt) tDUDt = fvc::ddt(U) + (U & fvc::grad(U));
+    const vectorField* gradP = tgradP.valid() ? &tgradP().primitiveField() : nullptr;
+    const vectorField* divTau = tdivTau.valid() ? &tdivTau().primitiveField() : nullptr;
+    const vectorField* DUDt = tDUDt.valid() ? &tDUDt().primitiveField() : nullptr;
     scalarField& K = Ksl.primitiveFieldRef();
     vectorField& KU = KslUs.primitiveFieldRef();
     vectorField& fE = fExplicit.primitiveFieldRef();
@@ -306,15 +295,34 @@ void Foam::particleCloud::computeForces
         s.divTau = Zero;
         s.DUDt = Zero;
         s.eps = 0;
-        for (label k = kernel_.begin(i); k < kernel_.end(i); ++k)
+        const label kb = kernel_.begin(i), ke = kernel_.end(i);
+        for (label k = kb; k < ke; ++k)
         {
             const label c = kernel_.cell(k);
             const scalar w = kernel_.weight(k);
             s.Uf += w*U[c];
-            s.gradP += w*gradP[c];
-            s.divTau += w*divTau[c];
-            s.DUDt += w*DUDt[c];
             s.eps += w*eps[c];
+        }
+        if (gradP)
+        {
+            for (label k = kb; k < ke; ++k)
+            {
+                s.gradP += kernel_.weight(k)*(*gradP)[kernel_.cell(k)];
+            }
+        }
+        if (divTau)
+        {
+            for (label k = kb; k < ke; ++k)
+            {
+                s.divTau += kernel_.weight(k)*(*divTau)[kernel_.cell(k)];
+            }
+        }
+        if (DUDt)
+        {
+            for (label k = kb; k < ke; ++k)
+            {
+                s.DUDt += kernel_.weight(k)*(*DUDt)[kernel_.cell(k)];
+            }
         }
 
         particleForce f;

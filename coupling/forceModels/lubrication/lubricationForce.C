@@ -1,8 +1,6 @@
 #include "lubricationForce.H"
 #include "addToRunTimeSelectionTable.H"
 #include "mathematicalConstants.H"
-#include "HashTable.H"
-#include "FixedList.H"
 #include <cmath>
 
 namespace Foam
@@ -48,53 +46,38 @@ void Foam::lubricationForce::addPairForces
     if (x.empty()) return;
     const scalar mu = control_.rhoFluid()*control_.nuFluid();
 
-    // Hash grid with cells larger than the largest interaction distance
+    // Bins no smaller than the largest interaction distance,
+    // ri + rj + cutoff r* <= dMax (1 + cutoff/4)
     scalar dMax = 0;
     forAll(d, i) dMax = max(dMax, d[i]);
-    const scalar h = dMax*(1 + 0.5*cutoff_);
-    typedef FixedList<label, 3> key;
-    HashTable<DynamicList<label>, key, key::Hash<>> grid(2*x.size());
-    auto keyOf = [h](const point& p)
-    {
-        key k;
-        for (direction c = 0; c < 3; ++c) k[c] = label(std::floor(p[c]/h));
-        return k;
-    };
-    forAll(x, i) grid(keyOf(x[i])).append(i);
+    const scalar h = dMax*(1 + 0.25*cutoff_);
 
-    forAll(x, i)
-    {
-        const key ki = keyOf(x[i]);
-        for (label a = -1; a <= 1; ++a)
-        for (label b = -1; b <= 1; ++b)
-        for (label c = -1; c <= 1; ++c)
+    pairs_.forAllPairs
+    (
+        x, h,
+        [&](const label i, const label j)
         {
-            key kj(ki);
-            kj[0] += a; kj[1] += b; kj[2] += c;
-            auto iter = grid.cfind(kj);
-            if (!iter.found()) continue;
-            for (const label j : iter.val())
-            {
-                if (j <= i) continue;
-                const vector r = x[j] - x[i];
-                const scalar dist = mag(r);
-                const scalar ri = 0.5*d[i], rj = 0.5*d[j];
-                const scalar rStar = ri*rj/(ri + rj);
-                const scalar gap = dist - ri - rj;
-                const scalar hc = cutoff_*rStar;
-                if (gap >= hc || dist < VSMALL) continue;
-                const vector n = r/dist;
-                // approach speed (positive when closing)
-                const scalar vn = (v[i] - v[j]) & n;
-                const scalar hEff = max(gap, minGap_*rStar);
-                const scalar Fn =
-                    6*constant::mathematical::pi*mu*sqr(rStar)*vn*(1/hEff - 1/hc);
-                // resists the relative normal motion
-                F[i] -= Fn*n;
-                F[j] += Fn*n;
-            }
+            const vector r = x[j] - x[i];
+            const scalar ri = 0.5*d[i], rj = 0.5*d[j];
+            const scalar rStar = ri*rj/(ri + rj);
+            const scalar hc = cutoff_*rStar;
+            const scalar reach = ri + rj + hc;
+            const scalar dist2 = magSqr(r);
+            if (dist2 >= sqr(reach) || dist2 < VSMALL) return;
+            const scalar dist = std::sqrt(dist2);
+            const scalar gap = dist - ri - rj;
+            if (gap >= hc) return;
+            const vector n = r/dist;
+            // approach speed (positive when closing)
+            const scalar vn = (v[i] - v[j]) & n;
+            const scalar hEff = max(gap, minGap_*rStar);
+            const scalar Fn =
+                6*constant::mathematical::pi*mu*sqr(rStar)*vn*(1/hEff - 1/hc);
+            // resists the relative normal motion
+            F[i] -= Fn*n;
+            F[j] += Fn*n;
         }
-    }
+    );
 }
 
 

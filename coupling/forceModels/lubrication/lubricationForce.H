@@ -5,7 +5,7 @@
     of centres, for a surface gap h below the cut-off hc,
       F = -6 pi mu r*^2 v_n (1/h - 1/hc),  r* = r1 r2/(r1 + r2),
     v_n the approach speed, h not below minGap (where the DEM contact takes
-    over). Pairs are found with a hash grid over the particles a rank holds
+    over). Pairs are found by binning the particles a rank holds (neighbourPairs)
     (pairs split across ranks are not seen). Internal to the particles: no
     fluid reaction. Cost is timed by the cloud (time lubrication).
       cutoff  hc as a fraction of r* (default 0.5)
@@ -16,6 +16,7 @@
 #define lubricationForce_H
 
 #include "forceModel.H"
+#include "neighbourPairs.H"
 
 namespace Foam
 {
@@ -26,6 +27,9 @@ class lubricationForce
 {
     scalar cutoff_;
     scalar minGap_;
+
+    //- The pair search's sort buffer, kept from step to step
+    mutable neighbourPairs pairs_;
 
 public:
 

@@ -45,44 +45,27 @@ Foam::label Foam::cachedWalkLocate::locate
         return celli;
     }
 
-    const labelUList& own = mesh_.faceOwner();
-    const labelUList& nei = mesh_.faceNeighbour();
-    const vectorField& Cf = mesh_.faceCentres();
-    const vectorField& Sf = mesh_.faceAreas();
-
     label celli = hint;
     for (label step = 0; step < maxSteps_; ++step)
     {
-        // The face the point lies furthest beyond (outward normals); the
-        // largest distance is minus the margin when the point is inside
-        label exitFace = -1;
-        scalar exitDist = 0;
-        scalar maxDist = -GREAT;
-        for (const label facei : mesh_.cells()[celli])
+        // Cross the face the point lies furthest beyond; when it lies
+        // beyond none, that largest distance is minus its margin
+        label plane;
+        const scalar dMax = planes_.maxDistance(p, celli, plane);
+        if (dMax <= 0)
         {
-            const scalar sign = (own[facei] == celli) ? 1 : -1;
-            const scalar d =
-                sign*((p - Cf[facei]) & Sf[facei])/mag(Sf[facei]);
-            maxDist = max(maxDist, d);
-            if (d > exitDist)
-            {
-                exitDist = d;
-                exitFace = facei;
-            }
-        }
-        if (exitFace < 0)
-        {
-            margin = max(-maxDist, scalar(0));
+            margin = -dMax;
             return celli;
         }
-        if (!mesh_.isInternalFace(exitFace))
+        const label next = planes_.across(plane);
+        if (next < 0)
         {
             // Beyond a boundary or processor face of this mesh
             const label found = search(p);
             if (found >= 0) margin = insideMargin(p, found);
             return found;
         }
-        celli = (own[exitFace] == celli) ? nei[exitFace] : own[exitFace];
+        celli = next;
     }
     const label found = search(p);
     if (found >= 0) margin = insideMargin(p, found);

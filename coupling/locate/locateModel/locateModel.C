@@ -10,7 +10,8 @@ namespace Foam
 Foam::locateModel::locateModel(const dictionary& dict, const fvMesh& mesh)
 :
     mesh_(mesh),
-    localBox_(mesh.points(), false)
+    localBox_(mesh.points(), false),
+    planes_(mesh)
 {
     // A small margin: points on the boundary must pass the box test
     localBox_.inflate(1e-9);
@@ -74,16 +75,6 @@ Foam::scalar Foam::locateModel::insideMargin
     const label celli
 ) const
 {
-    const labelUList& own = mesh_.faceOwner();
-    const vectorField& Cf = mesh_.faceCentres();
-    const vectorField& Sf = mesh_.faceAreas();
-
-    scalar margin = GREAT;
-    for (const label facei : mesh_.cells()[celli])
-    {
-        const scalar sign = (own[facei] == celli) ? 1 : -1;
-        const scalar d = sign*((p - Cf[facei]) & Sf[facei])/mag(Sf[facei]);
-        margin = min(margin, -d);
-    }
-    return max(margin, scalar(0));
+    label plane;
+    return max(-planes_.maxDistance(p, celli, plane), scalar(0));
 }

@@ -16,6 +16,7 @@
 #include "dictionary.H"
 #include "runTimeSelectionTables.H"
 #include "boundBox.H"
+#include "cellFacePlanes.H"
 
 namespace Foam
 {
@@ -28,6 +29,9 @@ protected:
 
     //- This processor's own box (mesh.bounds() is global in parallel)
     boundBox localBox_;
+
+    //- The cells' face planes, for the walk and the margins
+    cellFacePlanes planes_;
 
     //- Octree search in the local mesh, after a cheap box test
     label search(const point& p) const;
@@ -67,6 +71,8 @@ public:
     scalar insideMargin(const point& p, const label celli) const;
 
     const boundBox& localBox() const { return localBox_; }
+
+    const cellFacePlanes& planes() const { return planes_; }
 
     virtual word description() const = 0;
 };

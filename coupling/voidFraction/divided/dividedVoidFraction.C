@@ -56,14 +56,25 @@ Foam::scalar Foam::dividedVoidFraction::addParticle
 ) const
 {
     // The parts move with the particle: the kernel holds while every part
-    // stays in its cell; a part outside the local mesh forbids reuse
+    // stays in its cell; a part outside the local mesh forbids reuse.
+    // Most parts lie in the particle's own cell: test them against its face
+    // planes first, and walk only from the face a part lies beyond
+    const cellFacePlanes& planes = locate_.planes();
     const scalar w = 1.0/unitPoints_.size();
     scalar margin = GREAT;
     for (const vector& u : unitPoints_)
     {
-        scalar m = 0;
-        label c = locate_.locate(p + r*u, celli, m);
-        if (c < 0) c = celli;   // outside the local mesh: keep it here
+        const point q = p + r*u;
+        label plane;
+        const scalar dMax = planes.maxDistance(q, celli, plane);
+        label c = celli;
+        scalar m = -dMax;
+        if (dMax > 0)
+        {
+            const label next = planes.across(plane);
+            c = locate_.locate(q, next >= 0 ? next : celli, m);
+            if (c < 0) c = celli;   // outside the local mesh: keep it here
+        }
         margin = min(margin, m);
         kernel.add(c, w);
     }
