@@ -9,8 +9,12 @@
     Particles in a packed or slowly moving bed keep their cell and kernel
     for many steps: the locate walk and the kernel are then skipped, with
     results identical to rebuilding them.
-    The entries persist (no per-step allocation); atoms that left this
-    rank are swept out at the end of the step they were missed in.
+    The entries are kept in the DEM's atom order, so that a step whose
+    atoms are those of the last, in the same order (most steps: LIGGGHTS
+    reorders its atoms only when it sorts them, exchanges them between
+    ranks, inserts or deletes), reads them in sequence with no lookup. Any
+    other step re-aligns them by id once (atoms new to this rank start
+    empty, atoms that left are dropped).
 \*---------------------------------------------------------------------------*/
 
 #ifndef particleCache_H
@@ -36,71 +40,55 @@ public:
         label kernelIndex = -1; //!< index in the previous step's kernel
         vector v = Zero;        //!< velocity at the previous step
         bool hasVelocity = false;
-        label stamp = -1;       //!< last step it was seen in
     };
 
 private:
 
-    Map<label> slotOf_;
-    DynamicList<entry> entries_;
-    DynamicList<label> free_;
-    label step_ = 0;
-    label nSeen_ = 0;
+    DynamicList<label> tags_;       //!< atom id of entry i
+    DynamicList<entry> entries_;    //!< entry i: the step's atom i
+
+    // Re-alignment scratch, kept to avoid reallocation
+    DynamicList<label> newTags_;
+    DynamicList<entry> newEntries_;
+    Map<label> indexOf_;
+    label nAligned_ = 0;
 
 public:
 
-    //- Start a coupling step
-    void newStep() { ++step_; nSeen_ = 0; }
-
-    //- The slot of atom id tag, marked seen (a new, empty entry the first
-    //  time); slots stay valid for the step, references may not
-    label slot(const label tag)
+    //- Align the entries with this step's atoms: n of them, tagOf(i) the
+    //  id of atom i; afterwards entry i belongs to atom i
+    template<class TagOf>
+    void align(const label n, TagOf tagOf)
     {
-        auto iter = slotOf_.find(tag);
-        label slot;
-        if (iter.found())
+        bool same = (n == tags_.size());
+        for (label i = 0; same && i < n; ++i)
         {
-            slot = iter.val();
+            same = (tags_[i] == tagOf(i));
         }
-        else
+        if (same) return;
+
+        ++nAligned_;
+        indexOf_.clear();
+        forAll(tags_, k) indexOf_.set(tags_[k], k);
+        newTags_.setSize(n);
+        newEntries_.setSize(n);
+        for (label i = 0; i < n; ++i)
         {
-            if (free_.size())
-            {
-                slot = free_.remove();
-                entries_[slot] = entry();
-            }
-            else
-            {
-                slot = entries_.size();
-                entries_.append(entry());
-            }
-            slotOf_.insert(tag, slot);
+            const label tag = tagOf(i);
+            const auto iter = indexOf_.cfind(tag);
+            newTags_[i] = tag;
+            newEntries_[i] = iter.found() ? entries_[iter.val()] : entry();
         }
-        entry& e = entries_[slot];
-        if (e.stamp != step_) ++nSeen_;
-        e.stamp = step_;
-        return slot;
+        tags_.swap(newTags_);
+        entries_.swap(newEntries_);
     }
 
-    entry& operator[](const label slot) { return entries_[slot]; }
+    entry& operator[](const label i) { return entries_[i]; }
 
-    //- End a step: forget the atoms not seen in it
-    void endStep()
-    {
-        if (nSeen_ == slotOf_.size()) return;
-        DynamicList<label> gone;
-        forAllConstIters(slotOf_, iter)
-        {
-            if (entries_[iter.val()].stamp != step_) gone.append(iter.key());
-        }
-        for (const label tag : gone)
-        {
-            free_.append(slotOf_[tag]);
-            slotOf_.erase(tag);
-        }
-    }
+    label size() const { return entries_.size(); }
 
-    label size() const { return slotOf_.size(); }
+    //- How many steps needed a re-alignment by id
+    label nAligned() const { return nAligned_; }
 };
 
 } // End namespace Foam

@@ -68,84 +68,78 @@ void Foam::particleCloud::gather(volScalarField& eps)
 {
     clockTime clock;
     const int n = engine_.nLocal();
-
-    pointField x(n);
-    vectorField v(n), a(n, Zero);
-    scalarField d(n), rho(n);
-    labelList slot(n);
     const scalar dtc = control_.couplingInterval();
-    cache_.newStep();
+    cache_.align(n, [this](const label i) { return engine_.tag(i); });
+
+    // One pass over the atoms: read them, and locate them. A particle
+    // within its margin keeps its cell and kernel; the others walk from
+    // their previous cell, or are searched for when lost. What lies in this
+    // rank's cells goes straight to held_, the rest (misfits) to the
+    // exchange
+    held_.clear();
+    heldOwnIndex_.clear();
+    heldReuse_.clear();
+    misfits_.clear();
+    misfitIndex_.clear();
     for (int i = 0; i < n; ++i)
     {
-        x[i] = point(engine_.x(i)[0], engine_.x(i)[1], engine_.x(i)[2]);
-        v[i] = vector(engine_.v(i)[0], engine_.v(i)[1], engine_.v(i)[2]);
-        slot[i] = cache_.slot(engine_.tag(i));
-        particleCache::entry& e = cache_[slot[i]];
-        if (e.hasVelocity) a[i] = (v[i] - e.v)/dtc;
-        e.v = v[i];
-        e.hasVelocity = true;
-        d[i] = 2*engine_.radius(i);
-        rho[i] = engine_.density(i);
-        if (!(d[i] > 0) || !(rho[i] > 0))
+        const point x(engine_.x(i)[0], engine_.x(i)[1], engine_.x(i)[2]);
+        const vector v(engine_.v(i)[0], engine_.v(i)[1], engine_.v(i)[2]);
+        const scalar r = engine_.radius(i);
+        const scalar rho = engine_.density(i);
+        if (!(r > 0) || !(rho > 0))
         {
             FatalErrorInFunction
                 << "DEM particle id " << engine_.tag(i) << " has diameter "
-                << d[i] << " and density " << rho[i] << ": both must be"
+                << 2*r << " and density " << rho << ": both must be"
                 << " positive (check the LIGGGHTS input "
                 << control_.demDict().get<fileName>("input") << ")"
                 << exit(FatalError);
         }
-    }
+        particleCache::entry& e = cache_[i];
+        const vector a = e.hasVelocity ? (v - e.v)/dtc : vector(Zero);
+        e.v = v;
+        e.hasVelocity = true;
 
-    // Locate: a particle within its margin keeps its cell and kernel; the
-    // others walk from their previous cell, or are searched for when lost
-    held_.clear();
-    heldOwnIndex_.clear();
-    heldSlot_.clear();
-    heldReuse_.clear();
-    DynamicList<label> misfits;
-    for (int i = 0; i < n; ++i)
-    {
-        particleCache::entry& e = cache_[slot[i]];
-        const scalar r = 0.5*d[i];
         const bool reuse =
             reuseKernels_ && e.kernelIndex >= 0 && e.r == r
-         && magSqr(x[i] - e.x0) < sqr(e.margin);
-        label c = e.cell;
+         && magSqr(x - e.x0) < sqr(e.margin);
         if (!reuse)
         {
             scalar margin = 0;
-            c = locate_->locate(x[i], e.cell, margin);
-            e.x0 = x[i];
+            e.cell = locate_->locate(x, e.cell, margin);
+            e.x0 = x;
             e.r = r;
-            e.cell = c;
             e.margin = margin;
         }
-        if (c >= 0)
+        particleExchange::particleData& to = (e.cell >= 0) ? held_ : misfits_;
+        to.x.append(x);
+        to.v.append(v);
+        to.a.append(a);
+        to.d.append(2*r);
+        to.rho.append(rho);
+        if (e.cell >= 0)
         {
-            held_.x.append(x[i]);
-            held_.v.append(v[i]);
-            held_.a.append(a[i]);
-            held_.d.append(d[i]);
-            held_.rho.append(rho[i]);
-            held_.cell.append(c);
+            held_.cell.append(e.cell);
             heldOwnIndex_.append(i);
-            heldSlot_.append(slot[i]);
             heldReuse_.append(reuse);
         }
         else
         {
             e.kernelIndex = -1;
-            misfits.append(i);
+            misfitIndex_.append(i);
         }
     }
-    cache_.endStep();
     timers_.add(stageTimers::locate, clock.timeIncrement());
     nOwnHeld_ = heldOwnIndex_.size();
+    const labelUList& misfits = misfitIndex_;
     nMisfits_ = returnReduce(misfits.size(), sumOp<label>());
 
-    const labelList found =
-        exchange_.route(misfits, x, v, a, d, rho, locate_(), held_);
+    const labelList found = exchange_.route
+    (
+        misfits, misfits_.x, misfits_.v, misfits_.a, misfits_.d,
+        misfits_.rho, locate_(), held_
+    );
     timers_.add(stageTimers::exchange, clock.timeIncrement());
 
     forAll(misfits, k)
@@ -154,7 +148,8 @@ void Foam::particleCloud::gather(volScalarField& eps)
         {
             const label i = misfits[k];
             FatalErrorInFunction
-                << "DEM particle id " << engine_.tag(i) << " at " << x[i]
+                << "DEM particle id " << engine_.tag(i) << " at "
+                << misfits_.x[k]
                 << " lies outside the fluid mesh (set ignoreOutsideParticles"
                 << " true in constant/couplingProperties to skip such"
                 << " particles, or remove them in the DEM)" << exit(FatalError);
@@ -169,7 +164,7 @@ void Foam::particleCloud::gather(volScalarField& eps)
     {
         if (i < nOwnHeld_)
         {
-            particleCache::entry& e = cache_[heldSlot_[i]];
+            particleCache::entry& e = cache_[heldOwnIndex_[i]];
             if (heldReuse_[i])
             {
                 kernel_.append(previousKernel_, e.kernelIndex);

@@ -61,8 +61,9 @@ class particleCloud
     // Particles held this step: this rank's own located atoms, then guests
     particleExchange::particleData held_;
     DynamicList<label> heldOwnIndex_;   //!< LIGGGHTS local index (own only)
-    DynamicList<label> heldSlot_;       //!< cache slot (own only)
     DynamicList<bool> heldReuse_;       //!< kernel reused (own only)
+    particleExchange::particleData misfits_;    //!< own, outside own cells
+    DynamicList<label> misfitIndex_;    //!< their LIGGGHTS local index
     label nOwnHeld_;
     particleKernel kernel_;
     particleKernel previousKernel_;

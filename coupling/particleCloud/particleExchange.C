@@ -39,7 +39,7 @@ Foam::labelList Foam::particleExchange::route
     List<DynamicList<label>> sendIdx(nProcs);
     forAll(misfits, k)
     {
-        const point& p = x[misfits[k]];
+        const point& p = x[k];
         for (label proc = 0; proc < nProcs; ++proc)
         {
             if (proc != me && procBoxes_[proc].contains(p))
@@ -60,8 +60,8 @@ Foam::labelList Foam::particleExchange::route
         scalarField pd(ks.size()), pr(ks.size());
         forAll(ks, j)
         {
-            const label i = misfits[ks[j]];
-            idx[j] = ks[j];
+            const label i = ks[j];
+            idx[j] = i;
             px[j] = x[i];
             pv[j] = v[i];
             pa[j] = a[i];

@@ -54,7 +54,8 @@ public:
 
     explicit particleExchange(const boundBox& localBox);
 
-    //- Send misfits (indices into x, v, d, rho of this rank), append the
+    //- Send misfits (misfits: their indices in this rank's particle arrays;
+    //  x, v, a, d, rho: their data, entry k for misfit k), append the
     //  guests this rank finds to 'guests', and return for each misfit how
     //  many ranks found it (0: outside the fluid mesh)
     labelList route

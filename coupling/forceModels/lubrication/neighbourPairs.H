@@ -62,16 +62,10 @@ public:
         }
         std::sort(sorted_.begin(), sorted_.end());
 
-        auto first = [&](const key k)
-        {
-            return label
-            (
-                std::lower_bound
-                (
-                    sorted_.begin(), sorted_.end(), std::make_pair(k, label(-1))
-                ) - sorted_.begin()
-            );
-        };
+        // One cursor per forward row: as the bins are taken in key order,
+        // each row's first key only grows, so the cursors only move forward
+        const key rows[4][2] = {{1, 0}, {-1, 1}, {0, 1}, {1, 1}};
+        label cursor[4] = {0, 0, 0, 0};
 
         label s = 0;
         while (s < n)
@@ -104,15 +98,16 @@ public:
             }
 
             // Forward rows: (y+1, z) and (y-1..y+1, z+1), x-1..x+1 each
-            const key rows[4][2] = {{1, 0}, {-1, 1}, {0, 1}, {1, 1}};
-            for (const auto& r : rows)
+            for (label ri = 0; ri < 4; ++ri)
             {
-                const key y = by + r[0], z = bz + r[1];
+                const key y = by + rows[ri][0], z = bz + rows[ri][1];
                 if (y < 0 || y >= nb[1] || z >= nb[2]) continue;
                 const key base = nb[0]*(y + nb[1]*z);
                 const key kLo = base + std::max(bx - 1, key(0));
                 const key kHi = base + std::min(bx + 1, nb[0] - 1);
-                for (label b = first(kLo); b < n && sorted_[b].first <= kHi; ++b)
+                label& b0 = cursor[ri];
+                while (b0 < n && sorted_[b0].first < kLo) ++b0;
+                for (label b = b0; b < n && sorted_[b].first <= kHi; ++b)
                 {
                     for (label a = s; a < e; ++a)
                     {

@@ -19,7 +19,9 @@ Foam::dividedVoidFraction::dividedVoidFraction
 )
 :
     voidFractionModel(dict, mesh, locate),
-    unitPoints_()
+    unitPoints_(),
+    reach_(0),
+    near_()
 {
     // 14 directions: 6 along the axes, 8 along the diagonals
     List<vector> dirs;
@@ -44,6 +46,7 @@ Foam::dividedVoidFraction::dividedVoidFraction
     unitPoints_.append(vector::zero);
     for (const vector& d : dirs) unitPoints_.append(r1*d);
     for (const vector& d : dirs) unitPoints_.append(r2*d);
+    reach_ = r2;
 }
 
 
@@ -57,16 +60,51 @@ Foam::scalar Foam::dividedVoidFraction::addParticle
 {
     // The parts move with the particle: the kernel holds while every part
     // stays in its cell; a part outside the local mesh forbids reuse.
-    // Most parts lie in the particle's own cell: test them against its face
-    // planes first, and walk only from the face a part lies beyond
+    // Only the planes of the particle's cell that its centre lies within
+    // reach of can have parts beyond them: test the parts against those
+    // alone (usually none to three of six), and walk only from the plane a
+    // part lies beyond. A far plane stays at least -(d0 + reach) from every
+    // part: that bounds the margin it allows.
     const cellFacePlanes& planes = locate_.planes();
+    const scalar reach = r*reach_;
+    near_.clear();
+    scalar farMargin = GREAT;
+    for (label k = planes.begin(celli); k < planes.end(celli); ++k)
+    {
+        const scalar d0 = planes.distance(p, k);
+        if (d0 + reach > 0)
+        {
+            near_.append(k);
+        }
+        else
+        {
+            farMargin = min(farMargin, -(d0 + reach));
+        }
+    }
+    if (near_.empty())
+    {
+        // The whole particle lies in its cell
+        kernel.add(celli, 1);
+        kernel.close();
+        return farMargin;
+    }
+
     const scalar w = 1.0/unitPoints_.size();
-    scalar margin = GREAT;
+    scalar margin = farMargin;
     for (const vector& u : unitPoints_)
     {
         const point q = p + r*u;
-        label plane;
-        const scalar dMax = planes.maxDistance(q, celli, plane);
+        scalar dMax = -GREAT;
+        label plane = -1;
+        for (const label k : near_)
+        {
+            const scalar d = planes.distance(q, k);
+            if (d > dMax)
+            {
+                dMax = d;
+                plane = k;
+            }
+        }
         label c = celli;
         scalar m = -dMax;
         if (dMax > 0)

@@ -22,6 +22,12 @@ class dividedVoidFraction
     //- Offsets of the 29 points for a unit radius
     List<vector> unitPoints_;
 
+    //- The largest of their distances from the centre
+    scalar reach_;
+
+    //- The planes of the particle's cell a part may lie beyond (scratch)
+    mutable DynamicList<label> near_;
+
 public:
 
     TypeName("divided");
