@@ -21,7 +21,10 @@ Foam::dividedVoidFraction::dividedVoidFraction
     voidFractionModel(dict, mesh, locate),
     unitPoints_(),
     reach_(0),
-    near_()
+    cells_(),
+    nearStart_(),
+    near_(),
+    farMargin_()
 {
     // 14 directions: 6 along the axes, 8 along the diagonals
     List<vector> dirs;
@@ -50,24 +53,20 @@ Foam::dividedVoidFraction::dividedVoidFraction
 }
 
 
-Foam::scalar Foam::dividedVoidFraction::addParticle
+Foam::label Foam::dividedVoidFraction::visit
 (
-    const point& p,
-    const scalar r,
     const label celli,
-    particleKernel& kernel
+    const point& p,
+    const scalar reach
 ) const
 {
-    // The parts move with the particle: the kernel holds while every part
-    // stays in its cell; a part outside the local mesh forbids reuse.
-    // Only the planes of the particle's cell that its centre lies within
-    // reach of can have parts beyond them: test the parts against those
-    // alone (usually none to three of six), and walk only from the plane a
-    // part lies beyond. A far plane stays at least -(d0 + reach) from every
-    // part: that bounds the margin it allows.
+    forAll(cells_, j)
+    {
+        if (cells_[j] == celli) return j;
+    }
+    // A plane the centre lies further than reach inside of is beyond every
+    // part's reach; it only bounds the margin (by -(d0 + reach))
     const cellFacePlanes& planes = locate_.planes();
-    const scalar reach = r*reach_;
-    near_.clear();
     scalar farMargin = GREAT;
     for (label k = planes.begin(celli); k < planes.end(celli); ++k)
     {
@@ -81,37 +80,80 @@ Foam::scalar Foam::dividedVoidFraction::addParticle
             farMargin = min(farMargin, -(d0 + reach));
         }
     }
-    if (near_.empty())
+    cells_.append(celli);
+    nearStart_.append(near_.size());
+    farMargin_.append(farMargin);
+    return cells_.size() - 1;
+}
+
+
+Foam::scalar Foam::dividedVoidFraction::addParticle
+(
+    const point& p,
+    const scalar r,
+    const label celli,
+    particleKernel& kernel
+) const
+{
+    // The parts move with the particle: the kernel holds while every part
+    // stays in its cell; a part outside the local mesh forbids reuse.
+    // Each part walks from the particle's cell as the locate walk would,
+    // but is tested only against the planes of a cell that some part can
+    // lie beyond (those the centre lies within reach of): usually none to
+    // three of six, found once per cell for all 29 parts.
+    const cellFacePlanes& planes = locate_.planes();
+    const scalar reach = r*reach_;
+    cells_.clear();
+    near_.clear();
+    nearStart_.clear();
+    nearStart_.append(0);
+    farMargin_.clear();
+    visit(celli, p, reach);
+    if (nearStart_[1] == 0)
     {
         // The whole particle lies in its cell
         kernel.add(celli, 1);
         kernel.close();
-        return farMargin;
+        return farMargin_[0];
     }
 
     const scalar w = 1.0/unitPoints_.size();
-    scalar margin = farMargin;
+    const label maxSteps = 8;
+    scalar margin = GREAT;
     for (const vector& u : unitPoints_)
     {
         const point q = p + r*u;
-        scalar dMax = -GREAT;
-        label plane = -1;
-        for (const label k : near_)
+        label j = 0;
+        label c = -1;
+        scalar m = 0;
+        for (label step = 0; step <= maxSteps; ++step)
         {
-            const scalar d = planes.distance(q, k);
-            if (d > dMax)
+            scalar dMax = -GREAT;
+            label plane = -1;
+            for (label n = nearStart_[j]; n < nearStart_[j + 1]; ++n)
             {
-                dMax = d;
-                plane = k;
+                const scalar d = planes.distance(q, near_[n]);
+                if (d > dMax)
+                {
+                    dMax = d;
+                    plane = near_[n];
+                }
             }
-        }
-        label c = celli;
-        scalar m = -dMax;
-        if (dMax > 0)
-        {
+            if (dMax <= 0)
+            {
+                c = cells_[j];
+                m = min(-dMax, farMargin_[j]);
+                break;
+            }
             const label next = planes.across(plane);
-            c = locate_.locate(q, next >= 0 ? next : celli, m);
-            if (c < 0) c = celli;   // outside the local mesh: keep it here
+            if (next < 0 || step == maxSteps)
+            {
+                // Beyond the local mesh, or far: the locate model decides
+                c = locate_.locate(q, cells_[j], m);
+                if (c < 0) c = celli;   // outside the local mesh: keep it here
+                break;
+            }
+            j = visit(next, p, reach);
         }
         margin = min(margin, m);
         kernel.add(c, w);

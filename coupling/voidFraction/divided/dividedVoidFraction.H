@@ -25,8 +25,17 @@ class dividedVoidFraction
     //- The largest of their distances from the centre
     scalar reach_;
 
-    //- The planes of the particle's cell a part may lie beyond (scratch)
+    // Scratch of addParticle, kept to avoid reallocation: the cells the
+    // particle's reach overlaps, and for each the planes a part may lie
+    // beyond (near_[nearStart_[j] ... nearStart_[j+1]]) and the margin the
+    // other planes allow
+    mutable DynamicList<label> cells_;
+    mutable DynamicList<label> nearStart_;
     mutable DynamicList<label> near_;
+    mutable DynamicList<scalar> farMargin_;
+
+    //- Index in cells_ of celli, its near planes found on first visit
+    label visit(const label celli, const point& p, const scalar reach) const;
 
 public:
 
