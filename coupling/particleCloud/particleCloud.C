@@ -265,6 +265,7 @@ void Foam::particleCloud::computeForces
     const vectorField* gradP = tgradP.valid() ? &tgradP().primitiveField() : nullptr;
     const vectorField* divTau = tdivTau.valid() ? &tdivTau().primitiveField() : nullptr;
     const vectorField* DUDt = tDUDt.valid() ? &tDUDt().primitiveField() : nullptr;
+    const scalarField rhoFVinv(1/(rhoF*V));
     scalarField& K = Ksl.primitiveFieldRef();
     vectorField& KU = KslUs.primitiveFieldRef();
     vectorField& fE = fExplicit.primitiveFieldRef();
@@ -335,10 +336,10 @@ void Foam::particleCloud::computeForces
         // formulation A is carried by the fluid's own -eps grad(p))
         sumParticle += f.beta*(s.Uf - s.v) - f.fluidReaction;
 
-        for (label k = kernel_.begin(i); k < kernel_.end(i); ++k)
+        for (label k = kb; k < ke; ++k)
         {
             const label c = kernel_.cell(k);
-            const scalar w = kernel_.weight(k)/(rhoF*V[c]);
+            const scalar w = kernel_.weight(k)*rhoFVinv[c];
             K[c] += w*f.beta;
             KU[c] += w*f.beta*s.v;
             fE[c] += w*f.fluidReaction;

@@ -1,13 +1,14 @@
 /*---------------------------------------------------------------------------*\
     libcoupling: neighbourPairs
 
-    Visits every pair of points closer than a bin size h, once, without a
+    Visits every pair of points closer than a distance h, once, without a
     per-step hash table: the points are binned on a grid of cell h over
     their bounding box, sorted by bin (one sort of 64-bit keys), and each
     occupied bin is paired with itself and its 13 forward neighbours (the
     other 13 see it from their side). A forward row of three bins is one
-    contiguous key range, found by binary search. Pairs further apart than
-    h may be visited too; the caller tests the distance.
+    contiguous key range; taking the bins in key order, each row's range
+    only moves forward, so one cursor per row finds it (no search). The
+    distance test reads the points copied in bin order (contiguous).
 \*---------------------------------------------------------------------------*/
 
 #ifndef neighbourPairs_H
@@ -28,10 +29,12 @@ class neighbourPairs
 
     List<std::pair<key, label>> sorted_;
 
+    //- The points in bin order (contiguous reads in the pair loops)
+    List<point> xs_;
+
 public:
 
-    //- Call visit(i, j) for every pair of points in the same or
-    //  neighbouring bins of size h
+    //- Call visit(i, j) for every pair of points closer than h, once
     template<class Visit>
     void forAllPairs(const UList<point>& x, const scalar h, Visit visit)
     {
@@ -61,6 +64,16 @@ public:
             sorted_[i] = std::make_pair(bx + nb[0]*(by + nb[1]*bz), i);
         }
         std::sort(sorted_.begin(), sorted_.end());
+        xs_.setSize(n);
+        for (label k = 0; k < n; ++k) xs_[k] = x[sorted_[k].second];
+        const scalar h2 = h*h;
+        auto pair = [&](const label a, const label b)
+        {
+            if (magSqr(xs_[b] - xs_[a]) < h2)
+            {
+                visit(sorted_[a].second, sorted_[b].second);
+            }
+        };
 
         // One cursor per forward row: as the bins are taken in key order,
         // each row's first key only grows, so the cursors only move forward
@@ -83,7 +96,7 @@ public:
             {
                 for (label b = a + 1; b < e; ++b)
                 {
-                    visit(sorted_[a].second, sorted_[b].second);
+                    pair(a, b);
                 }
             }
             if (bx + 1 < nb[0])
@@ -92,7 +105,7 @@ public:
                 {
                     for (label a = s; a < e; ++a)
                     {
-                        visit(sorted_[a].second, sorted_[b].second);
+                        pair(a, b);
                     }
                 }
             }
@@ -111,7 +124,7 @@ public:
                 {
                     for (label a = s; a < e; ++a)
                     {
-                        visit(sorted_[a].second, sorted_[b].second);
+                        pair(a, b);
                     }
                 }
             }

@@ -24,7 +24,9 @@ Foam::dividedVoidFraction::dividedVoidFraction
     cells_(),
     nearStart_(),
     near_(),
-    farMargin_()
+    farMargin_(),
+    nParts_(),
+    landed_()
 {
     // 14 directions: 6 along the axes, 8 along the diagonals
     List<vector> dirs;
@@ -83,6 +85,7 @@ Foam::label Foam::dividedVoidFraction::visit
     cells_.append(celli);
     nearStart_.append(near_.size());
     farMargin_.append(farMargin);
+    nParts_.append(0);
     return cells_.size() - 1;
 }
 
@@ -108,6 +111,8 @@ Foam::scalar Foam::dividedVoidFraction::addParticle
     nearStart_.clear();
     nearStart_.append(0);
     farMargin_.clear();
+    nParts_.clear();
+    landed_.clear();
     visit(celli, p, reach);
     if (nearStart_[1] == 0)
     {
@@ -124,7 +129,7 @@ Foam::scalar Foam::dividedVoidFraction::addParticle
     {
         const point q = p + r*u;
         label j = 0;
-        label c = -1;
+        label c = -1;       // a cell found by the locate model, if it is asked
         scalar m = 0;
         for (label step = 0; step <= maxSteps; ++step)
         {
@@ -141,7 +146,7 @@ Foam::scalar Foam::dividedVoidFraction::addParticle
             }
             if (dMax <= 0)
             {
-                c = cells_[j];
+                if (nParts_[j]++ == 0) landed_.append(j);
                 m = min(-dMax, farMargin_[j]);
                 break;
             }
@@ -156,7 +161,14 @@ Foam::scalar Foam::dividedVoidFraction::addParticle
             j = visit(next, p, reach);
         }
         margin = min(margin, m);
-        kernel.add(c, w);
+        if (c >= 0) kernel.add(c, w);
+    }
+    // The parts found among the cells of the reach, each cell once, in
+    // the order the parts reached them (the same kernel, entry for entry,
+    // wherever within its margin the particle lies)
+    for (const label j : landed_)
+    {
+        kernel.add(cells_[j], nParts_[j]*w);
     }
     kernel.close();
     return margin;

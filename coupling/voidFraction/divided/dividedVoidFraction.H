@@ -33,6 +33,8 @@ class dividedVoidFraction
     mutable DynamicList<label> nearStart_;
     mutable DynamicList<label> near_;
     mutable DynamicList<scalar> farMargin_;
+    mutable DynamicList<label> nParts_;     //!< parts found in cells_[j]
+    mutable DynamicList<label> landed_;     //!< j in order of first part
 
     //- Index in cells_ of celli, its near planes found on first visit
     label visit(const label celli, const point& p, const scalar reach) const;

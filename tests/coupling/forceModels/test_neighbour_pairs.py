@@ -1,7 +1,8 @@
 """The lubrication pair search (coupling/forceModels/lubrication/neighbourPairs.H)
 against brute force, through the test application neighbourPairsCheck: on every
 point set (random box, thin line, one bin, lattice on the bin boundaries, far from
-the origin) each pair closer than the bin size is visited exactly once."""
+the origin) each pair closer than the bin size is visited exactly once, and no
+pair further apart."""
 from __future__ import annotations
 
 import re
@@ -28,6 +29,6 @@ def report(tmp_path_factory) -> dict[str, dict[str, int]]:
 @pytest.mark.parametrize("name,has_pairs", SETS, ids=[s[0] for s in SETS])
 def test_every_close_pair_once(report, name, has_pairs):
     r = report[name]
-    assert r["missed"] == 0 and r["repeated"] == 0, r
+    assert r["missed"] == 0 and r["repeated"] == 0 and r["beyond"] == 0, r
     assert r["found"] == r["close"]
     assert (r["close"] > 0) == has_pairs

@@ -4,9 +4,9 @@
     Checks libcoupling's neighbourPairs against a brute-force search on
     point sets that stress the binning (random box, a thin line, one bin,
     a lattice on the bin boundaries, far from the origin): every pair closer
-    than the bin size must be visited exactly once, and no pair twice.
-    Prints one line per set: "set <name> points N close C found F missed M
-    repeated R".
+    than the bin size must be visited exactly once, no pair twice and no
+    pair further apart. Prints one line per set: "set <name> points N close C
+    found F missed M repeated R beyond B".
 \*---------------------------------------------------------------------------*/
 
 #include "neighbourPairs.H"
@@ -20,7 +20,7 @@ using namespace Foam;
 static void check(const word& name, const List<point>& x, const scalar h)
 {
     std::set<std::pair<label, label>> visited;
-    label repeated = 0;
+    label repeated = 0, beyond = 0;
     neighbourPairs pairs;
     pairs.forAllPairs
     (
@@ -29,6 +29,7 @@ static void check(const word& name, const List<point>& x, const scalar h)
         {
             const auto key = std::make_pair(min(i, j), max(i, j));
             if (i == j || !visited.insert(key).second) ++repeated;
+            if (magSqr(x[j] - x[i]) >= sqr(h)) ++beyond;
         }
     );
 
@@ -47,7 +48,7 @@ static void check(const word& name, const List<point>& x, const scalar h)
     }
     Info<< "set " << name << " points " << x.size() << " close " << close
         << " found " << found << " missed " << missed
-        << " repeated " << repeated << nl;
+        << " repeated " << repeated << " beyond " << beyond << nl;
 }
 
 
