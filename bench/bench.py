@@ -281,7 +281,7 @@ def fluidbed_stages(work: Path, quick: bool) -> list[dict]:
     zhi = 0.02675 if quick else 0.0657
     t_end = 0.01 if quick else 0.05
     rows = []
-    for spc in ((10, 50) if quick else (10, 25, 50)):
+    for spc in ((10, 50) if quick else (10, 25, 50, 100)):
         tag = f"fb-stages-{spc}"
         case = fluidbed_case(work, tag, 1e-5, spc, nx, "divided", FB_BASE["drag"], t_end,
                              W=W, L=L, zhi=zhi)
