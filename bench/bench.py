@@ -600,7 +600,9 @@ def main(argv=None) -> int:
         model="bigParticle", ncoupl=ncoupl))]
     stamp("scaling: 1 vs 2 ranks")
     rk_nlat = 14 if q else 32
-    R["ranks"] = [bed_run(work, rk_nlat, ncoupl=ncoupl, ranks=n) for n in (1, 2)]
+    # a loop of about a second: alternate 1- and 2-rank runs, the report takes the median
+    R["ranks"] = [[bed_run(work, rk_nlat, ncoupl=ncoupl, ranks=n, repeat=k + 1) for n in (1, 2)]
+                  for k in range(1 if q else 3)]
 
     R["elapsed"] = time.perf_counter() - t_start
     stamp("report")

@@ -312,16 +312,23 @@ def write(R: dict, out: Path) -> None:
                     "fluid s per cell-step", "coupling %", "peak RSS [MiB]"], trows) + "\n")
     L.append(f"Fitted exponents against cell count: fluid solve {e_cells:.3f}, whole loop "
              f"{e_cells_loop:.3f}.\n")
-    rk = R["ranks"]
-    t1, t2 = rk[0]["timing"]["loop"], rk[1]["timing"]["loop"]
-    eff = t1 / (2 * t2)
-    L.append(f"Ranks: the {rk[0]['particles']:,}-bead bed, decomposed (2 1 1) across the bed "
-             "(OpenFOAM simple and LIGGGHTS processors aligned).\n")
-    L.append(table(["ranks", "loop [s]", "process [s]", "speed-up", "efficiency", "coupling %"], [
-        [1, g(t1), g(rk[0]["wall"]), "1", "1", f"{100 * rk[0]['timing']['coupling'] / t1:.1f}"],
-        [2, g(t2), g(rk[1]["wall"]), f"{t1 / t2:.2f}", f"**{eff:.2f}**",
-         f"{100 * rk[1]['timing']['coupling'] / t2:.1f}"],
-    ]) + "\n")
+    pairs = R["ranks"]
+    effs = [a["timing"]["loop"] / (2 * b["timing"]["loop"]) for a, b in pairs]
+    eff = float(np.median(effs))
+    L.append(f"Ranks: the {pairs[0][0]['particles']:,}-bead bed, decomposed (2 1 1) across the "
+             f"bed (OpenFOAM simple and LIGGGHTS processors aligned); {len(pairs)} alternated "
+             "pairs of a serial and a 2-rank run (a loop of about a second is at the mercy of "
+             "the machine's other jobs), efficiency = serial loop / (2 × 2-rank loop), the "
+             "median taken.\n")
+    rows = []
+    for k, (a, b) in enumerate(pairs):
+        t1, t2 = a["timing"]["loop"], b["timing"]["loop"]
+        rows.append([k + 1, g(t1), g(t2), g(a["wall"]), g(b["wall"]), f"{t1 / t2:.2f}",
+                     f"{effs[k]:.2f}", f"{100 * a['timing']['coupling'] / t1:.1f} / "
+                     f"{100 * b['timing']['coupling'] / t2:.1f}"])
+    rows.append(["median", "", "", "", "", "", f"**{eff:.2f}**", ""])
+    L.append(table(["pair", "loop 1 rank [s]", "loop 2 ranks [s]", "process 1 [s]",
+                    "process 2 [s]", "speed-up", "efficiency", "coupling % (1 / 2)"], rows) + "\n")
     L.append("(With two cores shared by other jobs, a second rank competes with them: the 2-rank "
              "efficiency here is a lower bound of what an idle node gives.)\n")
     fig, axs = plt.subplots(1, 2, figsize=(10, 4))

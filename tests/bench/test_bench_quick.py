@@ -32,11 +32,14 @@ def test_bench_quick(tmp_path):
         assert r.get("failed") or (_finite(r["error"]) and _finite(r["loop"]) and r["loop"] > 0)
     for p in R["peers"]:
         assert _finite(p["error"]) and _finite(p["wall"])
-    for r in R["stages"] + R["scale_particles"] + R["scale_cells"] + R["ranks"]:
+    ranks = [r for pair in R["ranks"] for r in pair]
+    assert R["ranks"] and all(len(pair) == 2 for pair in R["ranks"])
+    assert [r["ranks"] for r in R["ranks"][0]] == [1, 2]
+    for r in R["stages"] + R["scale_particles"] + R["scale_cells"] + ranks:
         t = r["timing"]
         assert all(_finite(t[k]) and t[k] >= 0 for k in ("loop", "DEM", "coupling", "throughput"))
         assert r["particles"] > 0 and r["rss"] > 0
-    assert len(R["scale_particles"]) >= 2 and len(R["ranks"]) == 2
+    assert len(R["scale_particles"]) >= 2
     for a in R["alone"].values():
         assert _finite(a["throughput"]) and a["throughput"] > 0
     fb = R["fluidbed"]
