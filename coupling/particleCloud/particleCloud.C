@@ -81,6 +81,7 @@ void Foam::particleCloud::gather(volScalarField& eps)
     heldReuse_.clear();
     misfits_.clear();
     misfitIndex_.clear();
+    label lastCell = -1;
     for (int i = 0; i < n; ++i)
     {
         const point x(engine_.x(i)[0], engine_.x(i)[1], engine_.x(i)[2]);
@@ -106,8 +107,14 @@ void Foam::particleCloud::gather(volScalarField& eps)
          && magSqr(x - e.x0) < sqr(e.margin);
         if (!reuse)
         {
+            // A particle new to this rank walks from the cell of the atom
+            // before it (LIGGGHTS keeps atoms roughly in space order), not
+            // from an octree search: the first step of a 20k-bead bed took
+            // 19 ms in findCell
             scalar margin = 0;
-            e.cell = locate_->locate(x, e.cell, margin);
+            const label hint = e.cell >= 0 ? e.cell : lastCell;
+            e.cell = locate_->locate(x, hint, margin);
+            if (e.cell >= 0) lastCell = e.cell;
             e.x0 = x;
             e.r = r;
             e.margin = margin;
