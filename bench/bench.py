@@ -588,10 +588,18 @@ def main(argv=None) -> int:
 
     R["scale_particles"] = []
     for nl in nlats:
-        r = safe(f"bed {nl}^2 x 10", bed_run, work, nl, ncoupl=ncoupl)
-        a = safe(f"LIGGGHTS alone {nl}^2 x 10", liggghts_alone, work, nl, ncoupl=ncoupl)
-        if r and a:
-            R["scale_particles"].append(dict(r, alone=a))
+        # loops of a second or less: the fastest of 3 alternated pairs (a load spike only
+        # ever slows a run down); the 1e5 bed (8 s) once
+        reps = (0,) if q or nl >= 100 else (0, 11, 12)
+        runs = [(safe(f"bed {nl}^2 x 10", bed_run, work, nl, ncoupl=ncoupl, repeat=k),
+                 safe(f"LIGGGHTS alone {nl}^2 x 10", liggghts_alone, work, nl, ncoupl=ncoupl,
+                      repeat=k)) for k in reps]
+        cs = [c for c, _ in runs if c]
+        al = [a for _, a in runs if a]
+        if cs and al:
+            r = min(cs, key=lambda c: c["timing"]["loop"])
+            a = min(al, key=lambda a: a["loop"])
+            R["scale_particles"].append(dict(r, alone=a, repeats=len(reps)))
     stamp("scaling: cells")
     cell_nlat = 10 if q else 32
     cds = (4.0, 2.0, 1.0) if q else (4.0, 2.0, 1.0, 0.5)

@@ -287,7 +287,10 @@ def write(R: dict, out: Path) -> None:
     e_dem = fit_exponent(N, [r["timing"]["DEM"] for r in sp])
     e_cpl = fit_exponent(N, [max(r["timing"]["coupling"], 1e-9) for r in sp])
     L.append(f"Particles: the bed widened at fixed depth (10 layers, cells 2 d, so cells ∝ "
-             f"particles), {sp[0]['steps']} DEM steps, spc 50, serial.\n")
+             f"particles), {sp[0]['steps']} DEM steps, spc 50, serial. Each size below 1e5 "
+             f"is the fastest of {max(r.get('repeats', 1) for r in sp)} alternated runs, coupled "
+             "and alone (these loops last a second or less, and a load spike only ever slows a "
+             "run down).\n")
     L.append(table(["particles", "cells", "steps", "loop [s]", "process [s]",
                     "loop s per particle-step", "coupled DEM p-steps/s", "standalone p-steps/s",
                     "coupled/standalone", "coupling %"], trows) + "\n")
