@@ -289,7 +289,9 @@ def analyse(folder: Path, spec: RunSpec, status: str, window: float, min_upstrea
     except (FileNotFoundError, KeyError, ValueError) as exc:
         status = "failed" if status != "failed" else status
         print(f"{spec.name}: analysis failed: {exc}", file=sys.stderr)
-    last = {k: (float(v[-1]) if v.size else 0.0) for k, v in flow.items()}
+    row = balance_row(flow)
+    last = {k: (float(v[row]) if v.size else 0.0) for k, v in flow.items()}
+    last["t"] = float(flow["t"][-1]) if "t" in flow and flow["t"].size else 0.0
     m_in = last.get("m_inserted", 0.0)
     bal = (m_in - last.get("m_domain", 0.0) - last.get("m_removed", 0.0)) / m_in if m_in else 0.0
     return RunResult(spec.treatment, spec.ratio, spec.seed, status, bool(jammed), t_jam,
@@ -297,6 +299,18 @@ def analyse(folder: Path, spec: RunSpec, status: str, window: float, min_upstrea
                      int(last.get("n_atoms", 0)), int(last.get("n_removed", 0)), float(bal),
                      arch_n, max_overlap(folder, dp), last.get("t", 0.0), 0.0,
                      str(folder))
+
+
+def balance_row(flow: dict[str, np.ndarray]) -> int:
+    """The record to take the mass balance from: the last one whose outlet count did not
+    change since the record before. LIGGGHTS' massflow/mesh counts a particle on the step it
+    crosses and deletes it on a later one, so a record printed on a crossing step holds that
+    particle twice, in the domain and removed (seen: 5 + 146 of 150 inserted)."""
+    n = flow.get("n_removed")
+    if n is None or n.size < 2:
+        return -1
+    same = np.nonzero(n[1:] == n[:-1])[0]
+    return int(same[-1] + 1) if same.size else -1
 
 
 # ---------------------------------------------------------------- statistics

@@ -79,3 +79,19 @@ def test_quiet_window_of_exactly_the_window_confirms(tmp_path):
     res = B.detect_jam(str(p), dt, op, window=0.3, min_upstream=2, require_arch=True)
     assert res.jammed and res.t_jam == pytest.approx(k_cross * every * dt)
     assert sweep.STOP_MARGIN >= 2 * every * dt
+
+
+# outlet counts of the flow record, the balance row expected (index; -1: the last)
+BALANCE_ROWS = [
+    ([140, 144, 145, 145, 146], 3),    # last record printed on a crossing step: the one before
+    ([140, 144, 145, 146, 146], 4),    # settled at the end: the last
+    ([1, 2, 3], -1),                   # crossing at every record: nothing better than the last
+    ([7], -1),
+]
+
+
+@pytest.mark.parametrize("removed,row", BALANCE_ROWS)
+def test_balance_row_skips_a_crossing_step(removed, row):
+    # LIGGGHTS counts a crossing particle at once and deletes it later: on the crossing step
+    # it is both in the domain and removed (seen in a coupled w/d_p = 8 run: 5 + 146 of 150)
+    assert sweep.balance_row({"n_removed": np.array(removed, dtype=float)}) == row
