@@ -272,7 +272,6 @@ void Foam::particleCloud::computeForces
     const vectorField* gradP = tgradP.valid() ? &tgradP().primitiveField() : nullptr;
     const vectorField* divTau = tdivTau.valid() ? &tdivTau().primitiveField() : nullptr;
     const vectorField* DUDt = tDUDt.valid() ? &tDUDt().primitiveField() : nullptr;
-    const scalarField rhoFVinv(1/(rhoF*V));
     scalarField& K = Ksl.primitiveFieldRef();
     vectorField& KU = KslUs.primitiveFieldRef();
     vectorField& fE = fExplicit.primitiveFieldRef();
@@ -346,7 +345,7 @@ void Foam::particleCloud::computeForces
         for (label k = kb; k < ke; ++k)
         {
             const label c = kernel_.cell(k);
-            const scalar w = kernel_.weight(k)*rhoFVinv[c];
+            const scalar w = kernel_.weight(k)/(rhoF*V[c]);
             K[c] += w*f.beta;
             KU[c] += w*f.beta*s.v;
             fE[c] += w*f.fluidReaction;
