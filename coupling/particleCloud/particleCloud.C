@@ -19,6 +19,7 @@ Foam::particleCloud::particleCloud
     cache_(),
     reuseKernels_(control.getOrDefault<bool>("reuseKernels", true)),
     needs_(0),
+    derivatives_(mesh),
     apparentMass_(false),
     nOwnHeld_(0),
     gathered_(false),
@@ -264,14 +265,13 @@ void Foam::particleCloud::computeForces
         control_.formulation() == couplingControl::formulationType::B;
 
     // Only the fields a selected model reads are computed and sampled
-    const dimensionedScalar nu("nu", dimViscosity, control_.nuFluid());
-    tmp<volVectorField> tgradP, tdivTau, tDUDt;
-    if (needs_ & sampleGradP) tgradP = fvc::grad(p);
-    if (needs_ & sampleDivTau) tdivTau = fvc::laplacian(nu, U);
-    if (needs_ & sampleDUDt) tDUDt = fvc::ddt(U) + (U & fvc::grad(U));
-    const vectorField* gradP = tgradP.valid() ? &tgradP().primitiveField() : nullptr;
-    const vectorField* divTau = tdivTau.valid() ? &tdivTau().primitiveField() : nullptr;
-    const vectorField* DUDt = tDUDt.valid() ? &tDUDt().primitiveField() : nullptr;
+    derivatives_.update(U, p, control_.nuFluid(), needs_);
+    const vectorField* gradP =
+        (needs_ & sampleGradP) ? &derivatives_.gradP() : nullptr;
+    const vectorField* divTau =
+        (needs_ & sampleDivTau) ? &derivatives_.divTau() : nullptr;
+    const vectorField* DUDt =
+        (needs_ & sampleDUDt) ? &derivatives_.DUDt() : nullptr;
     scalarField& K = Ksl.primitiveFieldRef();
     vectorField& KU = KslUs.primitiveFieldRef();
     vectorField& fE = fExplicit.primitiveFieldRef();

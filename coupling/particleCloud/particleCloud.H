@@ -23,6 +23,7 @@
 #include "locateModel.H"
 #include "voidFractionModel.H"
 #include "forceModel.H"
+#include "fluidDerivatives.H"
 #include "particleKernel.H"
 #include "particleExchange.H"
 #include "particleCache.H"
@@ -54,6 +55,9 @@ class particleCloud
 
     //- Optional fluid fields the force models read (sampleField bits)
     unsigned needs_;
+
+    //- grad(p), div(tau), DU/Dt for the models that read them
+    fluidDerivatives derivatives_;
 
     //- Does a model give particles an apparent (added) mass?
     bool apparentMass_;
