@@ -304,27 +304,9 @@ void Foam::particleCloud::computeForces
             const scalar w = kernel_.weight(k);
             s.Uf += w*U[c];
             s.eps += w*eps[c];
-        }
-        if (gradP)
-        {
-            for (label k = kb; k < ke; ++k)
-            {
-                s.gradP += kernel_.weight(k)*(*gradP)[kernel_.cell(k)];
-            }
-        }
-        if (divTau)
-        {
-            for (label k = kb; k < ke; ++k)
-            {
-                s.divTau += kernel_.weight(k)*(*divTau)[kernel_.cell(k)];
-            }
-        }
-        if (DUDt)
-        {
-            for (label k = kb; k < ke; ++k)
-            {
-                s.DUDt += kernel_.weight(k)*(*DUDt)[kernel_.cell(k)];
-            }
+            if (gradP) s.gradP += w*(*gradP)[c];
+            if (divTau) s.divTau += w*(*divTau)[c];
+            if (DUDt) s.DUDt += w*(*DUDt)[c];
         }
 
         particleForce f;

@@ -28,10 +28,14 @@ Foam::scalar Foam::BeetstraDrag::F(const scalar eps, const scalar Re)
     {
         return lowRe;
     }
+    // Re^-0.343 and 10^(3 phi) Re^(-(1 + 4 phi)/2) from one log and two
+    // exps: the three pows were a third of the per-particle force cost
+    static const scalar ln10 = Foam::log(10.0);
+    const scalar lnRe = Foam::log(Re);
     const scalar inertial =
         0.413*Re/(24*sqr(eps))
-       *(1/eps + 3*eps*phi + 8.4*Foam::pow(Re, -0.343))
-       /(1 + Foam::pow(10.0, 3*phi)*Foam::pow(Re, -0.5*(1 + 4*phi)));
+       *(1/eps + 3*eps*phi + 8.4*Foam::exp(-0.343*lnRe))
+       /(1 + Foam::exp(3*phi*ln10 - 0.5*(1 + 4*phi)*lnRe));
     return lowRe + inertial;
 }
 
