@@ -1,14 +1,16 @@
 /*---------------------------------------------------------------------------*\
     libcoupling: neighbourPairs
 
-    Visits every pair of points closer than a distance h, once, without a
-    per-step hash table: the points are binned on a grid of cell h over
-    their bounding box, sorted by bin (one sort of 64-bit keys), and each
-    occupied bin is paired with itself and its 13 forward neighbours (the
-    other 13 see it from their side). A forward row of three bins is one
-    contiguous key range; taking the bins in key order, each row's range
-    only moves forward, so one cursor per row finds it (no search). The
+    Visits every pair of points closer than a distance h, once: the points
+    are binned on a grid of bins no smaller than h over their bounding box
+    and put in bin order by a counting sort (no comparison sort, no hash
+    table), so that each bin's points, and each row of three bins along x,
+    are one contiguous range of a start table. A point is then paired with
+    the rest of its bin and the bin after it along x (one range) and with
+    its 4 forward rows (y+1, z), (y-1..y+1, z+1): five ranges read from the
+    start table, the other 13 neighbours seeing it from their side. The
     distance test reads the points copied in bin order (contiguous).
+    The grid has at most 8 bins per point (the bins grow on a sparse box).
 \*---------------------------------------------------------------------------*/
 
 #ifndef neighbourPairs_H
@@ -27,10 +29,16 @@ class neighbourPairs
 {
     typedef std::int64_t key;
 
-    List<std::pair<key, label>> sorted_;
+    //- First sorted point of each bin (size bins + 1)
+    List<label> start_;
 
-    //- The points in bin order (contiguous reads in the pair loops)
+    //- Each point's bin, then the points' indices in bin order
+    List<key> bin_;
+    List<label> order_;
+
+    //- The points in bin order, and their bins
     List<point> xs_;
+    List<key> sortedBin_;
 
 public:
 
@@ -47,88 +55,89 @@ public:
             lo = min(lo, p);
             hi = max(hi, p);
         }
+
+        // Bins of size b >= h, at most 8 per point (and never overflowing)
+        const key maxBins = std::max(key(8)*n, key(64));
+        scalar b = h;
         key nb[3];
-        for (direction c = 0; c < 3; ++c)
+        for (;;)
         {
-            nb[c] = key(std::floor((hi[c] - lo[c])/h)) + 1;
+            key total = 1;
+            for (direction c = 0; c < 3; ++c)
+            {
+                const scalar cells = std::floor((hi[c] - lo[c])/b) + 1;
+                nb[c] = cells < 1e6 ? key(cells) : key(1000000);
+                total *= nb[c];
+            }
+            if (total <= maxBins) break;
+            b *= std::cbrt(scalar(total)/scalar(maxBins)) + 1e-3;
         }
+        const key nBins = nb[0]*nb[1]*nb[2];
         auto binOf = [&](const point& p, const direction c)
         {
-            return std::min(key(std::floor((p[c] - lo[c])/h)), nb[c] - 1);
+            return std::min(key(std::floor((p[c] - lo[c])/b)), nb[c] - 1);
         };
 
-        sorted_.setSize(n);
+        // Counting sort by bin (stable: a bin's points in index order)
+        start_.setSize(nBins + 1);
+        std::fill(start_.begin(), start_.end(), 0);
+        bin_.setSize(n);
         for (label i = 0; i < n; ++i)
         {
-            const key bx = binOf(x[i], 0), by = binOf(x[i], 1), bz = binOf(x[i], 2);
-            sorted_[i] = std::make_pair(bx + nb[0]*(by + nb[1]*bz), i);
+            const point& p = x[i];
+            bin_[i] = binOf(p, 0) + nb[0]*(binOf(p, 1) + nb[1]*binOf(p, 2));
+            ++start_[bin_[i] + 1];
         }
-        std::sort(sorted_.begin(), sorted_.end());
+        for (key k = 0; k < nBins; ++k) start_[k + 1] += start_[k];
+        order_.setSize(n);
         xs_.setSize(n);
-        for (label k = 0; k < n; ++k) xs_[k] = x[sorted_[k].second];
-        const scalar h2 = h*h;
-        auto pair = [&](const label a, const label b)
+        sortedBin_.setSize(n);
         {
-            if (magSqr(xs_[b] - xs_[a]) < h2)
+            // start_[k] is bin k's next free slot while scattering, then
+            // restored by the shift below
+            for (label i = 0; i < n; ++i)
             {
-                visit(sorted_[a].second, sorted_[b].second);
+                const label s = start_[bin_[i]]++;
+                order_[s] = i;
+                xs_[s] = x[i];
+                sortedBin_[s] = bin_[i];
             }
-        };
+            for (key k = nBins; k > 0; --k) start_[k] = start_[k - 1];
+            start_[0] = 0;
+        }
 
-        // One cursor per forward row: as the bins are taken in key order,
-        // each row's first key only grows, so the cursors only move forward
+        const scalar h2 = h*h;
         const key rows[4][2] = {{1, 0}, {-1, 1}, {0, 1}, {1, 1}};
-        label cursor[4] = {0, 0, 0, 0};
-
-        label s = 0;
-        while (s < n)
+        for (label a = 0; a < n; ++a)
         {
-            const key k = sorted_[s].first;
-            label e = s + 1;
-            while (e < n && sorted_[e].first == k) ++e;
-
+            const key k = sortedBin_[a];
             const key bx = k % nb[0];
             const key by = (k/nb[0]) % nb[1];
             const key bz = k/(nb[0]*nb[1]);
+            const point& xa = xs_[a];
+            const label ia = order_[a];
 
-            // The bin with itself, then with the next bin along x
-            for (label a = s; a < e; ++a)
+            auto range = [&](const label from, const label to)
             {
-                for (label b = a + 1; b < e; ++b)
+                for (label c = from; c < to; ++c)
                 {
-                    pair(a, b);
+                    if (magSqr(xs_[c] - xa) < h2) visit(ia, order_[c]);
                 }
-            }
-            if (bx + 1 < nb[0])
-            {
-                for (label b = e; b < n && sorted_[b].first == k + 1; ++b)
-                {
-                    for (label a = s; a < e; ++a)
-                    {
-                        pair(a, b);
-                    }
-                }
-            }
+            };
+
+            // The rest of its own bin and the next bin along x
+            range(a + 1, start_[bx + 1 < nb[0] ? k + 2 : k + 1]);
 
             // Forward rows: (y+1, z) and (y-1..y+1, z+1), x-1..x+1 each
-            for (label ri = 0; ri < 4; ++ri)
+            const key xLo = std::max(bx - 1, key(0));
+            const key xHi = std::min(bx + 1, nb[0] - 1);
+            for (label r = 0; r < 4; ++r)
             {
-                const key y = by + rows[ri][0], z = bz + rows[ri][1];
+                const key y = by + rows[r][0], z = bz + rows[r][1];
                 if (y < 0 || y >= nb[1] || z >= nb[2]) continue;
                 const key base = nb[0]*(y + nb[1]*z);
-                const key kLo = base + std::max(bx - 1, key(0));
-                const key kHi = base + std::min(bx + 1, nb[0] - 1);
-                label& b0 = cursor[ri];
-                while (b0 < n && sorted_[b0].first < kLo) ++b0;
-                for (label b = b0; b < n && sorted_[b].first <= kHi; ++b)
-                {
-                    for (label a = s; a < e; ++a)
-                    {
-                        pair(a, b);
-                    }
-                }
+                range(start_[base + xLo], start_[base + xHi + 1]);
             }
-            s = e;
         }
     }
 };

@@ -1,8 +1,8 @@
 """The lubrication pair search (coupling/forceModels/lubrication/neighbourPairs.H)
 against brute force, through the test application neighbourPairsCheck: on every
 point set (random box, thin line, one bin, lattice on the bin boundaries, far from
-the origin) each pair closer than the bin size is visited exactly once, and no
-pair further apart."""
+the origin, two clusters far apart) each pair closer than the bin size is visited
+exactly once, and no pair further apart."""
 from __future__ import annotations
 
 import re
@@ -13,7 +13,8 @@ from foamcase import run
 
 # set name, whether it has close pairs
 SETS = [("box", True), ("line", True), ("oneBin", True), ("far", True),
-        ("lattice", True), ("latticeInside", True), ("two", True), ("one", False)]
+        ("lattice", True), ("latticeInside", True), ("sparse", True), ("two", True),
+        ("one", False)]
 
 
 @pytest.fixture(scope="module")

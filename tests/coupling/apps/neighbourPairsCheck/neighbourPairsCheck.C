@@ -3,7 +3,8 @@
 
     Checks libcoupling's neighbourPairs against a brute-force search on
     point sets that stress the binning (random box, a thin line, one bin,
-    a lattice on the bin boundaries, far from the origin): every pair closer
+    a lattice on the bin boundaries, far from the origin, two clusters far
+    apart): every pair closer
     than the bin size must be visited exactly once, no pair twice and no
     pair further apart. Prints one line per set: "set <name> points N close C
     found F missed M repeated R beyond B".
@@ -86,6 +87,14 @@ int main()
             x.append(point(i*s*h, j*s*h, k*s*h));
         }
         check(s == 1.0 ? "lattice" : "latticeInside", x, h);
+    }
+
+    // Two clusters 1000 h apart along every axis: 1e9 bins of h, so the
+    // grid's bins grow to keep at most 8 per point
+    {
+        List<point> x(uniform(600, vector(0, 0, 0), vector(6*h, 6*h, 6*h)));
+        x.append(uniform(600, vector(1e3*h, 1e3*h, 1e3*h), vector(6*h, 6*h, 6*h)));
+        check("sparse", x, h);
     }
 
     check("two", List<point>({point(0, 0, 0), point(0.5*h, 0.5*h, 0.5*h)}), h);
