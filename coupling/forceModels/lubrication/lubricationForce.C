@@ -55,24 +55,22 @@ void Foam::lubricationForce::addPairForces
     pairs_.forAllPairs
     (
         x, h,
-        [&](const label i, const label j)
+        [&](const label i, const label j, const vector& r, const scalar dist2)
         {
-            const vector r = x[j] - x[i];
             const scalar ri = 0.5*d[i], rj = 0.5*d[j];
-            const scalar rStar = ri*rj/(ri + rj);
+            const scalar rSum = ri + rj;
+            const scalar rStar = ri*rj/rSum;
             const scalar hc = cutoff_*rStar;
-            const scalar reach = ri + rj + hc;
-            const scalar dist2 = magSqr(r);
-            if (dist2 >= sqr(reach) || dist2 < VSMALL) return;
+            if (dist2 >= sqr(rSum + hc) || dist2 < VSMALL) return;
             const scalar dist = std::sqrt(dist2);
-            const scalar gap = dist - ri - rj;
-            if (gap >= hc) return;
-            const vector n = r/dist;
+            const vector n = r*(1/dist);
             // approach speed (positive when closing)
             const scalar vn = (v[i] - v[j]) & n;
-            const scalar hEff = max(gap, minGap_*rStar);
+            const scalar hEff = max(dist - rSum, minGap_*rStar);
+            // 1/hEff - 1/hc in one division
             const scalar Fn =
-                6*constant::mathematical::pi*mu*sqr(rStar)*vn*(1/hEff - 1/hc);
+                6*constant::mathematical::pi*mu*sqr(rStar)*vn
+               *(hc - hEff)/(hEff*hc);
             // resists the relative normal motion
             F[i] -= Fn*n;
             F[j] += Fn*n;

@@ -42,7 +42,8 @@ class neighbourPairs
 
 public:
 
-    //- Call visit(i, j) for every pair of points closer than h, once
+    //- Call visit(i, j, x[j] - x[i], |x[j] - x[i]|^2) for every pair of
+    //  points closer than h, once
     template<class Visit>
     void forAllPairs(const UList<point>& x, const scalar h, Visit visit)
     {
@@ -88,23 +89,30 @@ public:
             bin_[i] = binOf(p, 0) + nb[0]*(binOf(p, 1) + nb[1]*binOf(p, 2));
             ++start_[bin_[i] + 1];
         }
-        for (key k = 0; k < nBins; ++k) start_[k + 1] += start_[k];
+        // Running sum in a register (a sum through memory serialises on
+        // store-to-load forwarding): start_[k + 1] = the end of bin k
+        {
+            label sum = 0;
+            for (key k = 1; k <= nBins; ++k)
+            {
+                sum += start_[k];
+                start_[k] = sum;
+            }
+        }
         order_.setSize(n);
         xs_.setSize(n);
         sortedBin_.setSize(n);
+        // Scattered from the last point back, each bin filled from its end:
+        // start_[k + 1] ends as bin k's start; then shifted down by one
+        for (label i = n - 1; i >= 0; --i)
         {
-            // start_[k] is bin k's next free slot while scattering, then
-            // restored by the shift below
-            for (label i = 0; i < n; ++i)
-            {
-                const label s = start_[bin_[i]]++;
-                order_[s] = i;
-                xs_[s] = x[i];
-                sortedBin_[s] = bin_[i];
-            }
-            for (key k = nBins; k > 0; --k) start_[k] = start_[k - 1];
-            start_[0] = 0;
+            const label s = --start_[bin_[i] + 1];
+            order_[s] = i;
+            xs_[s] = x[i];
+            sortedBin_[s] = bin_[i];
         }
+        std::copy(start_.begin() + 1, start_.end(), start_.begin());
+        start_[nBins] = n;
 
         const scalar h2 = h*h;
         const key rows[4][2] = {{1, 0}, {-1, 1}, {0, 1}, {1, 1}};
@@ -121,7 +129,9 @@ public:
             {
                 for (label c = from; c < to; ++c)
                 {
-                    if (magSqr(xs_[c] - xa) < h2) visit(ia, order_[c]);
+                    const vector r = xs_[c] - xa;
+                    const scalar r2 = magSqr(r);
+                    if (r2 < h2) visit(ia, order_[c], r, r2);
                 }
             };
 

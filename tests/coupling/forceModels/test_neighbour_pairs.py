@@ -31,5 +31,6 @@ def report(tmp_path_factory) -> dict[str, dict[str, int]]:
 def test_every_close_pair_once(report, name, has_pairs):
     r = report[name]
     assert r["missed"] == 0 and r["repeated"] == 0 and r["beyond"] == 0, r
+    assert r["misreported"] == 0, r
     assert r["found"] == r["close"]
     assert (r["close"] > 0) == has_pairs

@@ -4,10 +4,11 @@
     Checks libcoupling's neighbourPairs against a brute-force search on
     point sets that stress the binning (random box, a thin line, one bin,
     a lattice on the bin boundaries, far from the origin, two clusters far
-    apart): every pair closer
-    than the bin size must be visited exactly once, no pair twice and no
-    pair further apart. Prints one line per set: "set <name> points N close C
-    found F missed M repeated R beyond B".
+    apart): every pair closer than the bin size must be visited exactly
+    once, no pair twice and no pair further apart, and the separation
+    handed over must be x[j] - x[i].
+    Prints one line per set: "set <name> points N close C found F missed M
+    repeated R beyond B misreported S".
 \*---------------------------------------------------------------------------*/
 
 #include "neighbourPairs.H"
@@ -21,16 +22,18 @@ using namespace Foam;
 static void check(const word& name, const List<point>& x, const scalar h)
 {
     std::set<std::pair<label, label>> visited;
-    label repeated = 0, beyond = 0;
+    label repeated = 0, beyond = 0, misreported = 0;
     neighbourPairs pairs;
     pairs.forAllPairs
     (
         x, h,
-        [&](const label i, const label j)
+        [&](const label i, const label j, const vector& r, const scalar r2)
         {
             const auto key = std::make_pair(min(i, j), max(i, j));
             if (i == j || !visited.insert(key).second) ++repeated;
             if (magSqr(x[j] - x[i]) >= sqr(h)) ++beyond;
+            // the separation handed over is x[j] - x[i] and its square
+            if (r != x[j] - x[i] || r2 != magSqr(r)) ++misreported;
         }
     );
 
@@ -49,7 +52,8 @@ static void check(const word& name, const List<point>& x, const scalar h)
     }
     Info<< "set " << name << " points " << x.size() << " close " << close
         << " found " << found << " missed " << missed
-        << " repeated " << repeated << " beyond " << beyond << nl;
+        << " repeated " << repeated << " beyond " << beyond
+        << " misreported " << misreported << nl;
 }
 
 
