@@ -52,6 +52,17 @@ Foam::dividedVoidFraction::dividedVoidFraction
     for (const vector& d : dirs) unitPoints_.append(r1*d);
     for (const vector& d : dirs) unitPoints_.append(r2*d);
     reach_ = r2;
+    if (unitPoints_.size() != nParts)
+    {
+        FatalErrorInFunction << unitPoints_.size() << " parts, not " << nParts
+            << abort(FatalError);
+    }
+    forAll(unitPoints_, i)
+    {
+        ux_[i] = unitPoints_[i].x();
+        uy_[i] = unitPoints_[i].y();
+        uz_[i] = unitPoints_[i].z();
+    }
 }
 
 
@@ -122,12 +133,34 @@ Foam::scalar Foam::dividedVoidFraction::addParticle
         return farMargin_[0];
     }
 
-    const scalar w = 1.0/unitPoints_.size();
+    // All parts against the particle's own cell first, plane by plane:
+    // a part's distance beyond plane k is d0 + r (n & u)
+    for (label i = 0; i < nParts; ++i) dFirst_[i] = -GREAT;
+    for (label n = nearStart_[0]; n < nearStart_[1]; ++n)
+    {
+        const label k = near_[n];
+        const vector& nk = planes.normal(k);
+        const scalar d0 = planes.distance(p, k);
+        const scalar rx = r*nk.x(), ry = r*nk.y(), rz = r*nk.z();
+        for (label i = 0; i < nParts; ++i)
+        {
+            dFirst_[i] = max(dFirst_[i], d0 + (rx*ux_[i] + ry*uy_[i] + rz*uz_[i]));
+        }
+    }
+
+    const scalar w = 1.0/nParts;
     const label maxSteps = 8;
     scalar margin = GREAT;
-    for (const vector& u : unitPoints_)
+    for (label i = 0; i < nParts; ++i)
     {
-        const point q = p + r*u;
+        if (dFirst_[i] <= 0)
+        {
+            // In the particle's own cell (most parts)
+            if (nParts_[0]++ == 0) landed_.append(0);
+            margin = min(margin, min(-dFirst_[i], farMargin_[0]));
+            continue;
+        }
+        const point q = p + r*unitPoints_[i];
         label j = 0;
         label c = -1;       // a cell found by the locate model, if it is asked
         scalar m = 0;
@@ -144,12 +177,15 @@ Foam::scalar Foam::dividedVoidFraction::addParticle
                     plane = near_[n];
                 }
             }
-            if (dMax <= 0)
+            if (dMax <= 0 && j > 0)
             {
                 if (nParts_[j]++ == 0) landed_.append(j);
                 m = min(-dMax, farMargin_[j]);
                 break;
             }
+            // (in the first cell the batch above found the part beyond a
+            // near plane: it crosses the furthest, even if round-off puts
+            // it a hair inside here)
             const label next = planes.across(plane);
             if (next < 0 || step == maxSteps)
             {

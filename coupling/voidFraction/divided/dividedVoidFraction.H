@@ -22,6 +22,11 @@ class dividedVoidFraction
     //- Offsets of the 29 points for a unit radius
     List<vector> unitPoints_;
 
+    //- The same, component by component (the first cell's test of all
+    //  parts at once is a loop the compiler vectorises)
+    static const label nParts = 29;
+    scalar ux_[nParts], uy_[nParts], uz_[nParts];
+
     //- The largest of their distances from the centre
     scalar reach_;
 
@@ -35,6 +40,10 @@ class dividedVoidFraction
     mutable DynamicList<scalar> farMargin_;
     mutable DynamicList<label> nParts_;     //!< parts found in cells_[j]
     mutable DynamicList<label> landed_;     //!< j in order of first part
+
+    //- Each part's largest distance beyond a near plane of its particle's
+    //  own cell (scratch)
+    mutable scalar dFirst_[nParts];
 
     //- Index in cells_ of celli, its near planes found on first visit
     label visit(const label celli, const point& p, const scalar reach) const;
