@@ -221,14 +221,22 @@ def write(R: dict, out: Path) -> None:
     pairs = R.get("throughput_pairs", [])
     ratios = [q["coupled"] / q["alone"] for q in pairs]
     med = float(np.median(ratios)) if ratios else thr / a1["throughput"]
+    # a load spike only ever slows a run down: the fastest run of each kind is the
+    # least disturbed estimate of what the code itself does
+    best_c = max([q["coupled"] for q in pairs] + [thr])
+    best_a = max([q["alone"] for q in pairs] + [a1["throughput"]])
+    best = best_c / best_a
     if pairs:
         L.append("The single ratio above scatters by tens of percent between invocations, so "
                  f"{len(pairs)} more pairs (coupled run, then LIGGGHTS alone with one run "
-                 f"{a1['steps']}) were alternated:\n")
+                 f"{a1['steps']}) were alternated. *Fastest*: the fastest coupled run over the "
+                 "fastest standalone one, of all six of each (a load spike only ever slows a "
+                 "run down):\n")
         L.append(table(["pair", "coupled p-steps/s", "alone p-steps/s", "ratio"],
                        [[k + 1, g(q["coupled"]), g(q["alone"]), f"{q['coupled'] / q['alone']:.3f}"]
                         for k, q in enumerate(pairs)]
-                       + [["median", "", "", f"**{med:.3f}**"]]) + "\n")
+                       + [["median", "", "", f"**{med:.3f}**"],
+                          ["fastest", g(best_c), g(best_a), f"**{best:.3f}**"]]) + "\n")
     fbs = R.get("fb_stages", [])
     if fbs:
         fref = next((r for r in fbs if r["spc"] == R.get("fb_ref_spc", 10)), fbs[0])
@@ -260,7 +268,8 @@ def write(R: dict, out: Path) -> None:
                 f"spc {fref['spc']}" if fbs else "")
              + (f"; chuteSlurry small: {pct(ch['timing']['coupling'] / ch['timing']['loop'])} at "
                 f"its spc {ch['spc']}" if ch else "")
-             + f"); coupled DEM throughput ≥ 0.9 × standalone (median of the pairs: {med:.2f}).\n")
+             + f"); coupled DEM throughput ≥ 0.9 × standalone (median of the pairs: {med:.2f}; "
+             f"fastest over fastest: {best:.2f}).\n")
     fig, ax = plt.subplots(figsize=(7, 3.8))
     bottom = np.zeros(len(st))
     for n in names:

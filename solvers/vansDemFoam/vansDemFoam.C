@@ -110,7 +110,7 @@ int main(int argc, char *argv[])
         Info<< "Progress: t = " << runTime.value() << " s, "
             << label(100*done) << " % done, particles " << cloud.engine().nGlobal()
             << ", elapsed " << elapsed
-            << " s, ETA " << (done > 0 ? elapsed*(1 - done)/done : 0) << " s"
+            << " s, ETA " << (done > 0 ? max(elapsed*(1 - done)/done, scalar(0)) : 0) << " s"
             << nl << endl;
     }
 
