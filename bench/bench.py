@@ -412,10 +412,12 @@ def bed_run(work: Path, nlat, layers=10, cell_d=2.0, spc=50, model="divided", nc
 
 
 def liggghts_alone(work: Path, nlat, layers=10, cell_d=2.0, spc=50, ncoupl=20,
-                   segmented=False, repeat=0) -> dict:
+                   segmented=False, repeat=0, ranks=1) -> dict:
     """The bed's LIGGGHTS input run by LIGGGHTS alone, with the variables libcoupling
-    defines: one `run N` (or, segmented, ncoupl x `run spc` as the coupled run does)."""
-    tag = f"alone-{nlat}-{layers}-{cell_d}-{spc}-{ncoupl}-{'seg' if segmented else 'one'}-r{repeat}"
+    defines: one `run N` (or, segmented, ncoupl x `run spc` as the coupled run does);
+    on `ranks` ranks cut along x as the coupled bed is (processors ranks 1 1)."""
+    tag = (f"alone-{nlat}-{layers}-{cell_d}-{spc}-{ncoupl}-{'seg' if segmented else 'one'}"
+           f"-np{ranks}-r{repeat}")
     if tag in _BED_CACHE:
         return _BED_CACHE[tag]
     case = copy_case("smokeBox", work / tag)
@@ -424,7 +426,9 @@ def liggghts_alone(work: Path, nlat, layers=10, cell_d=2.0, spc=50, ncoupl=20,
     runs = (f"run {spc}\n" * ncoupl) if segmented else f"run {spc * ncoupl}\n"
     (case / "in.alone").write_text("include dem/in.liggghts\n" + runs)
     args = ["liggghts", "-in", "in.alone", "-log", "log.alone", "-screen", "screen.alone"]
-    for k, v in bed_variables(nlat, layers, cell_d, spc).items():
+    if ranks > 1:
+        args = ["mpirun", "-np", str(ranks)] + args
+    for k, v in bed_variables(nlat, layers, cell_d, spc, procs=(ranks, 1, 1)).items():
         args += ["-var", k, v]
     res = timed(args, case, "out.alone")
     log = (case / "log.alone").read_text()
@@ -611,6 +615,9 @@ def main(argv=None) -> int:
     # a loop of about a second: alternate 1- and 2-rank runs, the report takes the median
     R["ranks"] = [[bed_run(work, rk_nlat, ncoupl=ncoupl, ranks=n, repeat=k + 1) for n in (1, 2)]
                   for k in range(1 if q else 3)]
+    # the baseline: the DEM engine's own 2-rank efficiency on the same bed and steps
+    R["ranks_alone"] = [[liggghts_alone(work, rk_nlat, ncoupl=ncoupl, ranks=n, repeat=k + 1)
+                         for n in (1, 2)] for k in range(1 if q else 3)]
 
     R["elapsed"] = time.perf_counter() - t_start
     stamp("report")

@@ -341,6 +341,19 @@ def write(R: dict, out: Path) -> None:
     rows.append(["median", "", "", "", "", "", f"**{eff:.2f}**", ""])
     L.append(table(["pair", "loop 1 rank [s]", "loop 2 ranks [s]", "process 1 [s]",
                     "process 2 [s]", "speed-up", "efficiency", "coupling % (1 / 2)"], rows) + "\n")
+    alone = R.get("ranks_alone", [])
+    if alone:
+        effs_a = [a["loop"] / (2 * b["loop"]) for a, b in alone]
+        eff_a = float(np.median(effs_a))
+        L.append("Baseline in the same invocation: LIGGGHTS alone on the same bed, input and "
+                 "steps (one `run`, processors 2 1 1 on 2 ranks), its own loop time, alternated "
+                 "the same way:\n")
+        L.append(table(["pair", "loop 1 rank [s]", "loop 2 ranks [s]", "speed-up", "efficiency"],
+                       [[k + 1, g(a["loop"]), g(b["loop"]), f"{a['loop'] / b['loop']:.2f}",
+                         f"{effs_a[k]:.2f}"] for k, (a, b) in enumerate(alone)]
+                       + [["median", "", "", "", f"**{eff_a:.2f}**"]]) + "\n")
+        L.append(f"The coupled run keeps {eff / eff_a:.2f} of the DEM engine's own 2-rank "
+                 "efficiency on this machine.\n")
     L.append("(With two cores shared by other jobs, a second rank competes with them: the 2-rank "
              "efficiency here is a lower bound of what an idle node gives.)\n")
     fig, axs = plt.subplots(1, 2, figsize=(10, 4))

@@ -50,5 +50,7 @@ def test_bench_quick(tmp_path):
         assert _finite(r["timing"]["coupling"]) and 0 <= r["reused"] <= 1 and r["particles"] > 0
     assert R["throughput_pairs"] and all(_finite(q["coupled"] / q["alone"])
                                          for q in R["throughput_pairs"])
+    assert R["ranks_alone"] and all(_finite(a["loop"] / b["loop"]) and b["atoms"] == a["atoms"]
+                                    for a, b in R["ranks_alone"])
     ch = R["chute_stages"]
     assert ch and ch["particles"] > 0 and _finite(ch["timing"]["coupling"])
