@@ -263,8 +263,12 @@ void Foam::fluidDerivatives::update
             );
         }
         gaussLinearGrad(U, gradU_->primitiveFieldRef());
-        // processor and cyclic values, for the correction on those faces
-        gradU_->correctBoundaryConditions();
+        if ((needs & sampleDivTau) && correctLaplacian_)
+        {
+            // processor and cyclic values, for the correction on those
+            // faces (DU/Dt reads the cells only: no swap for it alone)
+            gradU_->correctBoundaryConditions();
+        }
     }
 
     if (needs & sampleDivTau) fusedLaplacian(U, nu);

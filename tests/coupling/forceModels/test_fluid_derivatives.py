@@ -20,12 +20,15 @@ SCHEMES = {
                     "gradSchemes { default Gauss linear; grad(U) cellLimited Gauss linear 1; }\n",
 }
 
-# schemes, ranks, path expected ("fused" or "fvc"), tolerance (relative to the field)
+# schemes, ranks, fields asked for, path expected ("fused" or "fvc"), tolerance
+# (relative to the field)
+ALL, DUDT = ("gradP", "divTau", "DUDt"), ("DUDt",)
 TABLE = [
-    ("corrected", 1, "fused", 1e-13),
-    ("corrected", 2, "fused", 1e-13),
-    ("uncorrected", 1, "fused", 1e-13),
-    ("limitedGradU", 1, "fvc", 1e-13),
+    ("corrected", 1, ALL, "fused", 1e-13),
+    ("corrected", 2, ALL, "fused", 1e-13),
+    ("corrected", 2, DUDT, "fused", 1e-13),
+    ("uncorrected", 1, ALL, "fused", 1e-13),
+    ("limitedGradU", 1, ALL, "fvc", 1e-13),
 ]
 
 HEAD = "FoamFile { version 2.0; format ascii; class dictionary; object %s; }\n"
@@ -59,23 +62,24 @@ def write_case(case: Path, schemes: str) -> None:
         (case / "system" / name).write_text(HEAD % name + body)
 
 
-@pytest.mark.parametrize("row", TABLE, ids=[f"{r[0]}-np{r[1]}" for r in TABLE])
+@pytest.mark.parametrize("row", TABLE, ids=[f"{r[0]}-np{r[1]}-{len(r[2])}" for r in TABLE])
 def test_fused_passes_equal_fvc(tmp_path, row):
-    schemes, ranks, path, tol = row
+    schemes, ranks, wanted, path, tol = row
+    extra = ["-DUDtOnly"] if wanted == DUDT else []
     case = tmp_path / "block"
     write_case(case, schemes)
     run(["blockMesh"], cwd=case)
     if ranks > 1:
         run(["decomposePar", "-force"], cwd=case)
-        out = run(["mpirun", "-np", str(ranks), "fluidDerivativesCheck", "-parallel"],
+        out = run(["mpirun", "-np", str(ranks), "fluidDerivativesCheck", "-parallel"] + extra,
                   cwd=case).stdout
     else:
-        out = run(["fluidDerivativesCheck"], cwd=case).stdout
+        out = run(["fluidDerivativesCheck"] + extra, cwd=case).stdout
     took = re.search(r"^path (.*)$", out, re.M).group(1)
     assert took.startswith("fused" if path == "fused" else "OpenFOAM's fvc"), took
     fields = {m.group(1): (float(m.group(2)), float(m.group(3)))
               for m in re.finditer(r"field (\w+) diff (\S+) size (\S+)", out)}
-    assert set(fields) == {"gradP", "divTau", "DUDt"}, out
+    assert set(fields) == set(wanted), out
     for name, (diff, size) in fields.items():
         assert size > 1.0, (name, size)          # the fields are not trivially zero
         assert diff <= tol, (name, diff)

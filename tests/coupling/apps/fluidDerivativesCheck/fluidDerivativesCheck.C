@@ -4,7 +4,8 @@
     libcoupling's fluidDerivatives against OpenFOAM's own fvc operators on
     the case's mesh, serial or -parallel: smooth analytic p and U (fixed
     values on every wall, an old-time U that differs), then grad(p),
-    laplacian(nu,U) and ddt(U) + (U & grad(U)) both ways. Prints the path
+    laplacian(nu,U) and ddt(U) + (U & grad(U)) both ways (-DUDtOnly: the
+    last alone, as addedMass asks). Prints the path
     fluidDerivatives took and, for each field, the largest difference
     relative to the largest magnitude (over all ranks).
 \*---------------------------------------------------------------------------*/
@@ -46,6 +47,7 @@ namespace
 
 int main(int argc, char *argv[])
 {
+    argList::addBoolOption("DUDtOnly", "ask for DU/Dt alone (no laplacian)");
     #include "setRootCase.H"
     #include "createTime.H"
     #include "createMesh.H"
@@ -88,20 +90,23 @@ int main(int argc, char *argv[])
     U.oldTime().primitiveFieldRef() = 0.7*U.primitiveField() + vector(0.1, -0.2, 0.3);
     U.oldTime().correctBoundaryConditions();
 
+    const bool DUDtOnly = args.found("DUDtOnly");
     fluidDerivatives fd(mesh);
-    fd.update(U, p, nu, sampleGradP | sampleDivTau | sampleDUDt);
+    fd.update(U, p, nu, DUDtOnly ? sampleDUDt : (sampleGradP | sampleDivTau | sampleDUDt));
     Info<< "path " << fd.description().c_str() << endl;
 
     const dimensionedScalar nuD("nu", dimViscosity, nu);
-    const vectorField gradP(fvc::grad(p)().primitiveField());
-    const vectorField divTau(fvc::laplacian(nuD, U)().primitiveField());
     const vectorField DUDt((fvc::ddt(U) + (U & fvc::grad(U)))().primitiveField());
-
-    Info<< "field gradP diff " << relDiff(fd.gradP(), gradP)
-        << " size " << returnReduce(max(mag(gradP)), maxOp<scalar>()) << nl
-        << "field divTau diff " << relDiff(fd.divTau(), divTau)
-        << " size " << returnReduce(max(mag(divTau)), maxOp<scalar>()) << nl
-        << "field DUDt diff " << relDiff(fd.DUDt(), DUDt)
+    if (!DUDtOnly)
+    {
+        const vectorField gradP(fvc::grad(p)().primitiveField());
+        const vectorField divTau(fvc::laplacian(nuD, U)().primitiveField());
+        Info<< "field gradP diff " << relDiff(fd.gradP(), gradP)
+            << " size " << returnReduce(max(mag(gradP)), maxOp<scalar>()) << nl
+            << "field divTau diff " << relDiff(fd.divTau(), divTau)
+            << " size " << returnReduce(max(mag(divTau)), maxOp<scalar>()) << nl;
+    }
+    Info<< "field DUDt diff " << relDiff(fd.DUDt(), DUDt)
         << " size " << returnReduce(max(mag(DUDt)), maxOp<scalar>()) << endl;
 
     Info<< "End" << endl;
