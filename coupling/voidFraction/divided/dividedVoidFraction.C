@@ -25,7 +25,7 @@ Foam::dividedVoidFraction::dividedVoidFraction
     nearStart_(),
     near_(),
     farMargin_(),
-    nParts_(),
+    partsInCell_(),
     landed_()
 {
     // 14 directions: 6 along the axes, 8 along the diagonals
@@ -96,7 +96,7 @@ Foam::label Foam::dividedVoidFraction::visit
     cells_.append(celli);
     nearStart_.append(near_.size());
     farMargin_.append(farMargin);
-    nParts_.append(0);
+    partsInCell_.append(0);
     return cells_.size() - 1;
 }
 
@@ -122,7 +122,7 @@ Foam::scalar Foam::dividedVoidFraction::addParticle
     nearStart_.clear();
     nearStart_.append(0);
     farMargin_.clear();
-    nParts_.clear();
+    partsInCell_.clear();
     landed_.clear();
     visit(celli, p, reach);
     if (nearStart_[1] == 0)
@@ -156,7 +156,7 @@ Foam::scalar Foam::dividedVoidFraction::addParticle
         if (dFirst_[i] <= 0)
         {
             // In the particle's own cell (most parts)
-            if (nParts_[0]++ == 0) landed_.append(0);
+            if (partsInCell_[0]++ == 0) landed_.append(0);
             margin = min(margin, min(-dFirst_[i], farMargin_[0]));
             continue;
         }
@@ -179,7 +179,7 @@ Foam::scalar Foam::dividedVoidFraction::addParticle
             }
             if (dMax <= 0 && j > 0)
             {
-                if (nParts_[j]++ == 0) landed_.append(j);
+                if (partsInCell_[j]++ == 0) landed_.append(j);
                 m = min(-dMax, farMargin_[j]);
                 break;
             }
@@ -204,7 +204,7 @@ Foam::scalar Foam::dividedVoidFraction::addParticle
     // wherever within its margin the particle lies)
     for (const label j : landed_)
     {
-        kernel.add(cells_[j], nParts_[j]*w);
+        kernel.add(cells_[j], partsInCell_[j]*w);
     }
     kernel.close();
     return margin;

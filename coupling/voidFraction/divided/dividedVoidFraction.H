@@ -38,7 +38,7 @@ class dividedVoidFraction
     mutable DynamicList<label> nearStart_;
     mutable DynamicList<label> near_;
     mutable DynamicList<scalar> farMargin_;
-    mutable DynamicList<label> nParts_;     //!< parts found in cells_[j]
+    mutable DynamicList<label> partsInCell_;    //!< parts found in cells_[j]
     mutable DynamicList<label> landed_;     //!< j in order of first part
 
     //- Each part's largest distance beyond a near plane of its particle's
