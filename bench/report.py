@@ -230,8 +230,8 @@ def write(R: dict, out: Path) -> None:
         L.append("The single ratio above scatters by tens of percent between invocations, so "
                  f"{len(pairs)} more pairs (coupled run, then LIGGGHTS alone with one run "
                  f"{a1['steps']}) were alternated. *Fastest*: the fastest coupled run over the "
-                 "fastest standalone one, of all six of each (a load spike only ever slows a "
-                 "run down):\n")
+                 f"fastest standalone one, of all {len(pairs) + 1} of each (a load spike only "
+                 "ever slows a run down):\n")
         L.append(table(["pair", "coupled p-steps/s", "alone p-steps/s", "ratio"],
                        [[k + 1, g(q["coupled"]), g(q["alone"]), f"{q['coupled'] / q['alone']:.3f}"]
                         for k, q in enumerate(pairs)]
