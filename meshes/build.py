@@ -30,13 +30,15 @@ class Result:
 
 def make(p, case: Path, dem_dir: Path | None = None, stl_edge: float | None = None,
          wall_patches: tuple[str, ...] = (), d_w: float | None = None, wall_density: float = 2500.0,
-         wall_layers: int = 1, check: bool = True, verbosity: int = 0) -> Result:
+         wall_layers: int = 1, check: bool = True, verbosity: int = 0,
+         wall_type: int = 1, n_types: int = 1, box_pad: float | None = None) -> Result:
     """Mesh geometry ``p`` into ``case``.
 
     Writes ``<case>/constant/polyMesh`` and, in ``dem_dir`` (default ``<case>/dem/mesh``): the
     gmsh file ``fluid.msh``, one ASCII STL per patch ``<patch>.stl``, ``allWalls.stl`` (every
     patch a particle cannot cross, i.e. not of type ``patch``, in one solid), optionally
-    ``walls.data`` (fixed particles of diameter ``d_w`` behind ``wall_patches``) and ``geometry.json`` (parameters, gravity, patches, exact and measured
+    ``walls.data`` (fixed particles of diameter ``d_w`` behind ``wall_patches``, atom type ``wall_type`` of ``n_types``; with ``box_pad`` its box is the
+    domain's grown by that much, else the wall particles' own) and ``geometry.json`` (parameters, gravity, patches, exact and measured
     volume and areas). ``stl_edge``: longest STL triangle edge (default 4 cells).
     """
     case = Path(case).resolve()
@@ -74,7 +76,9 @@ def make(p, case: Path, dem_dir: Path | None = None, stl_edge: float | None = No
     if wall_patches:
         d = d_w if d_w else 0.5 * p.d_p
         centres = wallparticles.place([f for f in faces if f.patch in wall_patches], d, wall_layers)
-        res.wall_data = wallparticles.write_data(dem / "walls.data", centres, d, wall_density)
+        box = None if box_pad is None else prism.bounds() + np.array([[-box_pad], [box_pad]])
+        res.wall_data = wallparticles.write_data(dem / "walls.data", centres, d, wall_density,
+                                                 wall_type, n_types, box=box)
 
     m = foam.measure(case)
     res.summary = {

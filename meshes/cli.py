@@ -36,6 +36,13 @@ def parse(argv: list[str]) -> argparse.Namespace:
     ap.add_argument("--d-w", type=float, help="wall particle diameter [m] (default d_p/2)")
     ap.add_argument("--wall-density", type=float, default=2500.0, help="[kg/m3]")
     ap.add_argument("--wall-layers", type=int, default=1)
+    ap.add_argument("--wall-type", type=int, default=1,
+                    help="LIGGGHTS atom type of the wall particles (default 1)")
+    ap.add_argument("--atom-types", type=int, default=1,
+                    help="atom types the data file declares (default 1)")
+    ap.add_argument("--box-pad", type=float,
+                    help="data file box = the domain grown by this [m] (default: the wall "
+                         "particles' own box), for an input that starts from read_data")
     ap.add_argument("--no-check", action="store_true", help="skip checkMesh")
     ap.add_argument("--list", action="store_true", help="list presets and parameters")
     ap.add_argument("-v", "--verbose", action="store_true", help="show gmsh's messages")
@@ -78,7 +85,8 @@ def main(argv: list[str] | None = None) -> int:
     walls = tuple(w for w in a.wall_particles.split(",") if w)
     try:
         r = make(p, a.case, a.dem_dir, a.stl_edge, walls, a.d_w, a.wall_density, a.wall_layers,
-                 check=not a.no_check, verbosity=5 if a.verbose else 0)
+                 check=not a.no_check, verbosity=5 if a.verbose else 0,
+                 wall_type=a.wall_type, n_types=a.atom_types, box_pad=a.box_pad)
     except (FoamError, ValueError, RuntimeError) as e:
         print(f"meshes/make: {e}", file=sys.stderr)
         return 1

@@ -41,10 +41,18 @@ def place(faces: Iterable[Face], d_w: float, layers: int = 1) -> np.ndarray:
 
 
 def write_data(path: Path, centres: np.ndarray, d_w: float, density: float,
-               atom_type: int = 1, n_types: int = 1, margin: float | None = None) -> Path:
-    """LIGGGHTS data file (atom_style granular: id type diameter density x y z)."""
+               atom_type: int = 1, n_types: int = 1, margin: float | None = None,
+               box: np.ndarray | None = None) -> Path:
+    """LIGGGHTS data file (atom_style granular: id type diameter density x y z).
+
+    ``box`` ((2, 3) lo/hi): the simulation box the file defines, for an input that starts from
+    ``read_data`` (the flowing particles then join the wall's box), grown where needed to hold
+    every wall particle (those behind a wall's end reach past the domain); default: the
+    centres' bounding box. Either is grown by ``margin`` (default d_w) around the centres."""
     margin = d_w if margin is None else margin
     lo, hi = centres.min(axis=0) - margin, centres.max(axis=0) + margin
+    if box is not None:
+        lo, hi = np.minimum(lo, box[0]), np.maximum(hi, box[1])
     head = [
         "LIGGGHTS data file: fixed wall particles (meshes/wallparticles.py)", "",
         f"{len(centres)} atoms", f"{n_types} atom types", "",

@@ -38,6 +38,11 @@ from typing import Any, Iterator, Mapping, Sequence
 
 PROJECT = Path(__file__).resolve().parents[1]
 COUPLING = "constant/couplingProperties"
+#: the DEM box is the fluid mesh's grown by this on every side (in.liggghts: variable pad)
+DEM_BOX_PAD = 1e-4
+#: the fixed wall particles' density over the beads': so heavy that a bead-wall contact has the
+#: bead's own effective mass, as against a plane (the restitution e_n of Table 1 holds)
+WALL_DENSITY_FACTOR = 1e3
 
 
 def foam_token(value: Any) -> str:
@@ -197,8 +202,26 @@ def apply_preset(case: Path, preset: Mapping[str, Any], verbose: bool = True) ->
                 print(f"  {file}: {entry} = {foam_token(value)}")
 
 
+def wall_particle_args(case: Path, mesh: Mapping[str, Any]) -> list[str]:
+    """meshes/make options for the contraction walls built of fixed particles of d_w = d_p/2
+    (Table 1), when the case's DEM variable ``wallParticles`` is 1."""
+    var = read_dict(case / COUPLING).get("dem", {}).get("variables", {})
+    flag = var.get("wallParticles", 0)
+    if flag not in (0, 1):
+        raise ValueError(f"{case / COUPLING}: dem/variables/wallParticles must be 0 or 1, "
+                         f"got {flag!r}")
+    if flag == 0:
+        return []
+    d_p = float(mesh.get("d_p", var.get("dp", 1e-3)))
+    rho = WALL_DENSITY_FACTOR * float(var["rhop"])
+    return ["--wall-particles", "contractionWalls", "--d-w", repr(0.5 * d_p),
+            "--wall-density", repr(rho), "--wall-type", "2", "--atom-types", "2",
+            "--box-pad", repr(DEM_BOX_PAD)]
+
+
 def make_mesh(case: Path, mesh: Mapping[str, Any]) -> dict:
-    cmd = [str(PROJECT / "meshes/make"), "chute", *mesh_args(mesh), "--case", str(case)]
+    cmd = [str(PROJECT / "meshes/make"), "chute", *mesh_args(mesh), "--case", str(case),
+           *wall_particle_args(case, mesh)]
     print("  " + " ".join(cmd[1:]))
     proc = subprocess.run(cmd, capture_output=True, text=True)
     (case / "log.meshes").write_text(proc.stdout + proc.stderr)
@@ -216,10 +239,16 @@ def sync_geometry(case: Path, geo: Mapping[str, Any]) -> None:
     par = geo["parameters"]
     write_gravity(case, geo["gravity"])
     gate = par["gate_height"] if par["gate_height"] is not None else par["height"]
+    # the side walls are the planes x = +-b0/2 unless a narrower exit section follows the
+    # contraction (then they are STL faces)
+    start = par["contraction_start"]
+    end = (par["length"] - par["contraction_length"] if start is None else start) \
+        + par["contraction_length"]
+    side_planar = 1 if end >= par["length"] * (1 - 1e-12) else 0
     values = {"dp": par["d_p"], "b0": par["width"], "hGate": gate,
-              "chuteLength": par["length"]}
+              "chuteLength": par["length"], "sidePlanar": side_planar}
     for k, v in values.items():
-        set_entry(case, COUPLING, f"dem/variables/{k}", float(v))
+        set_entry(case, COUPLING, f"dem/variables/{k}", v if isinstance(v, int) else float(v))
     p0 = case / "0/p"
     if p0.is_file():
         pdict = read_dict(p0)
