@@ -39,6 +39,10 @@ Foam::couplingControl::couplingControl(const Time& runTime)
     rhoFluid_(0),
     nuFluid_(0),
     ignoreOutsideParticles_(getOrDefault<bool>("ignoreOutsideParticles", false)),
+    uncoupledTypes_
+    (
+        subDict("dem").getOrDefault<labelList>("uncoupledTypes", labelList())
+    ),
     maxVoidFractionChange_(getOrDefault<scalar>("maxVoidFractionChange", 0.05)),
     maxCourant_(getOrDefault<scalar>("maxCourant", 5)),
     maxIntervalToResponseTime_
@@ -76,6 +80,15 @@ Foam::couplingControl::couplingControl(const Time& runTime)
         FatalIOErrorInFunction(subDict("dem"))
             << "timeStep " << demTimeStep_ << " must be positive"
             << exit(FatalIOError);
+    }
+    for (const label t : uncoupledTypes_)
+    {
+        if (t < 1)
+        {
+            FatalIOErrorInFunction(subDict("dem"))
+                << "uncoupledTypes: LIGGGHTS atom types start at 1, got " << t
+                << exit(FatalIOError);
+        }
     }
     if (demStepsPerCoupling_ < 1)
     {

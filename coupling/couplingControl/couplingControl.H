@@ -54,6 +54,7 @@ private:
     scalar rhoFluid_;
     scalar nuFluid_;
     bool ignoreOutsideParticles_;
+    labelHashSet uncoupledTypes_;
     scalar maxVoidFractionChange_;
     scalar maxCourant_;
     scalar maxIntervalToResponseTime_;
@@ -81,6 +82,14 @@ public:
     scalar rhoFluid() const { return rhoFluid_; }
     scalar nuFluid() const { return nuFluid_; }
     bool ignoreOutsideParticles() const { return ignoreOutsideParticles_; }
+
+    //- Is a DEM atom of this LIGGGHTS type left out of the coupling? (fixed
+    //  wall particles behind the fluid mesh's walls: dem.uncoupledTypes)
+    bool uncoupled(const label atomType) const
+    {
+        return uncoupledTypes_.found(atomType);
+    }
+    bool anyUncoupled() const { return !uncoupledTypes_.empty(); }
 
     //- Largest change of the fluid's void fraction in one CFD step (the
     //  fluid's eps follows the particles' at this bounded rate; 1: no limit)

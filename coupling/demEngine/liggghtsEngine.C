@@ -57,7 +57,7 @@ Foam::liggghtsEngine::liggghtsEngine
     restartFile_(),
     nLocal_(0),
     x_(nullptr), v_(nullptr), radius_(nullptr), density_(nullptr), rmass_(nullptr),
-    tag_(nullptr), force_(nullptr)
+    tag_(nullptr), type_(nullptr), force_(nullptr)
 {
     const Time& runTime = mesh.time();
     // $VARIABLES allowed (an input shared by scenes lives outside the case)
@@ -323,6 +323,7 @@ void Foam::liggghtsEngine::fetch()
     density_ = static_cast<double*>(atom("density"));
     rmass_ = static_cast<double*>(atom("rmass"));
     tag_ = static_cast<int*>(atom("id"));
+    type_ = static_cast<int*>(atom("type"));
     force_ = static_cast<double**>
     (
         lammps_extract_fix(lmp_, const_cast<char*>("dragforce"), 1, 2, 0, 0)

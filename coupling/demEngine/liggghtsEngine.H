@@ -41,6 +41,7 @@ class liggghtsEngine
     double* density_;
     double* rmass_;
     int* tag_;
+    int* type_;
     double** force_;
 
     void defineVariables(const couplingControl& control, const fvMesh& mesh);
@@ -86,6 +87,7 @@ public:
     //- The mass LIGGGHTS integrates with (writable: apparent mass)
     double& rmass(int i) { return rmass_[i]; }
     int tag(int i) const { return tag_[i]; }
+    int type(int i) const { return type_[i]; }
     double* force(int i) { return force_[i]; }
 
     //- Total number of atoms in the DEM

@@ -83,8 +83,16 @@ void Foam::particleCloud::gather(volScalarField& eps)
     misfits_.clear();
     misfitIndex_.clear();
     label lastCell = -1;
+    const bool filter = control_.anyUncoupled();
     for (int i = 0; i < n; ++i)
     {
+        // Atoms of an uncoupled type (fixed wall particles behind the mesh's
+        // walls) neither feel nor change the fluid: their force stays zero
+        if (filter && control_.uncoupled(engine_.type(i)))
+        {
+            cache_[i].cell = -1;
+            continue;
+        }
         const point x(engine_.x(i)[0], engine_.x(i)[1], engine_.x(i)[2]);
         const vector v(engine_.v(i)[0], engine_.v(i)[1], engine_.v(i)[2]);
         const scalar r = engine_.radius(i);

@@ -47,6 +47,7 @@ TABLE = [
     ("wrong-dimensions", [("constant/transportProperties", "text", ("nu              1e-6;", "nu [0 3 -1 0 0 0 0] 1e-6;"))],
      ["dimensions", "nu"]),
     ("negative-viscosity", [("constant/transportProperties", "nu", -1e-6)], ["rho and nu must be positive"]),
+    ("uncoupled-type-zero", [(CP, "dem/uncoupledTypes", "(2 0)")], ["uncoupledTypes", "start at 1"]),
     ("zero-stepsPerCoupling", [(CP, "dem/stepsPerCoupling", 0)], ["stepsPerCoupling", "at least 1"]),
     ("negative-dem-timeStep", [(CP, "dem/timeStep", -1e-5)], ["timeStep", "must be positive"]),
     ("unknown-formulation", [(CP, "formulation", "C")], ["formulation", "A", "B"]),
