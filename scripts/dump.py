@@ -86,12 +86,33 @@ class Frame:
         return (4.0 / 3.0) * np.pi * self.radius(default_diameter) ** 3
 
     def mass(self, density: float | None = None, default_diameter: float | None = None) -> np.ndarray:
-        """Particle masses from the ``mass`` column, else ``density * volume``."""
+        """Particle masses: ``density * volume`` when a density is given, else the ``mass`` column.
+
+        A given density wins over the dump's ``mass`` column: under LIGGGHTS' added mass (the
+        coupled chute) that column holds the *apparent* mass ``(rho_p + C_a rho_f) V_p``
+        (2.31e-6 kg for a 1 mm glass bead whose solid mass is 1.31e-6 kg), not the solid mass.
+        """
+        if density is not None:
+            return density * self.volume(default_diameter)
         if "mass" in self:
             return self["mass"]
-        if density is None:
-            raise KeyError(f"{self.source}: no 'mass' column; give the particle density")
-        return density * self.volume(default_diameter)
+        raise KeyError(f"{self.source}: no 'mass' column; give the particle density")
+
+    def subset(self, mask: np.ndarray) -> "Frame":
+        """The frame with only the rows where ``mask`` is true (same columns, box, time)."""
+        return Frame(self.timestep, list(self.columns), self.data[np.asarray(mask, bool)],
+                     self.box, self.time, self.source)
+
+    def of_types(self, types: Sequence[int] | None) -> "Frame":
+        """Only the particles whose ``type`` column is one of ``types`` (None: all of them).
+
+        A frame without a ``type`` column is returned whole (every particle counts).
+        """
+        if types is None or "type" not in self or len(self) == 0:
+            return self
+        t = np.rint(self["type"]).astype(np.int64)
+        keep = np.isin(t, np.asarray(list(types), np.int64))
+        return self if keep.all() else self.subset(keep)
 
 
 def expand_paths(paths: PathLike | Sequence[PathLike]) -> list[str]:

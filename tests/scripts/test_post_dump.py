@@ -162,3 +162,26 @@ def test_real_liggghts_dump(tmp_path):
     again = list(iter_dump(tmp_path / "copy.dump"))
     for a, b in zip(got, again):
         np.testing.assert_array_equal(a.data, b.data)
+
+
+def test_mass_from_a_given_density_wins_over_the_mass_column():
+    """Under added mass the mass column is the apparent mass: a given density gives the solid
+    mass rho_p V_p; without one the column is what there is."""
+    fr = make_frame(np.zeros((2, 3)), np.zeros((2, 3)), 5e-4)
+    fr.data[:, fr.columns.index("mass")] = 2.31e-6
+    np.testing.assert_allclose(fr.mass(2500.0), 2500.0 * np.pi / 6 * 1e-9)
+    np.testing.assert_allclose(fr.mass(), 2.31e-6)
+
+
+def test_of_types_keeps_the_flowing_beads():
+    fr = make_frame(np.arange(12.0).reshape(4, 3), np.zeros((4, 3)), 5e-4, box=[[0, 1]] * 3)
+    fr.data[[1, 3], fr.columns.index("type")] = 2
+    beads = fr.of_types((1,))
+    assert len(beads) == 2 and np.all(beads["type"] == 1)
+    np.testing.assert_array_equal(beads["x"], [0.0, 6.0])
+    assert beads.timestep == fr.timestep and beads.box is fr.box
+    assert len(fr.of_types((1, 2))) == 4 and fr.of_types(None) is fr
+    assert len(fr.of_types((3,))) == 0
+    from scripts.dump import Frame
+    notype = Frame(0, ["x", "y", "z"], np.zeros((3, 3)))
+    assert len(notype.of_types((1,))) == 3
