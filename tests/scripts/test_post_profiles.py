@@ -118,3 +118,151 @@ def test_real_liggghts_chute(tmp_path):
     q = res.profile["q"][10:]                       # downstream of the insertion region
     assert np.nanmean(q) * rho == pytest.approx(3000 * rho * vp, rel=0.03)
     assert np.all(res.profile["Fr"][10:] > 1)       # a fast supercritical chute flow
+
+
+# ---- the chute's conventions (issue 16, items 6): solid mass flux, floor, header, types ----
+
+RHO, APPARENT = 2500.0, 2.31e-6        # a 1 mm glass bead: solid mass 1.31e-6 kg
+SW, SH, SL, SN, SU = 0.01, 0.006, 0.1, 2000, 0.4    # stream: width, height, length, beads, u
+
+
+def _stream_dump(tmp_path, name="stream.dump", nframes=30, **kw):
+    from pp_synth import steady_stream
+    p = tmp_path / name
+    write_dump(p, steady_stream(nframes, SN, SU, [0, 0, 0], [SW, SH, SL], **kw), precision=10)
+    return p
+
+
+def test_mass_flux_is_rho_p_V_p_not_the_apparent_mass(tmp_path):
+    """Under added mass the dump's mass column is the apparent mass (2.31e-6 kg against the
+    solid 1.31e-6 kg of a 1 mm glass bead): the flux series and the profile's mass flux are
+    rho_p V_p v, and a steady stream's flux equals its inflow within 2 %."""
+    dump = _stream_dump(tmp_path, mass=APPARENT)
+    inflow = RHO * np.pi * DP ** 3 / 6 * SN / SL * SU        # kg/s through any plane
+    assert APPARENT / (RHO * np.pi * DP ** 3 / 6) == pytest.approx(1.76, abs=0.01)
+    res = P.compute_profiles(str(dump), P.ProfileConfig(dt=1e-4, density=RHO, progress=False))
+    assert res.t_steady == 0.0 and len(res.flux_mean) == 5
+    for name, q in res.flux_mean.items():
+        assert q == pytest.approx(inflow, rel=0.02), name
+    mf = res.profile["mass_flux"][np.isfinite(res.profile["mass_flux"])]
+    np.testing.assert_allclose(mf, inflow, rtol=0.02)
+    # the command: --density, summary and timeseries in kg/s
+    out = tmp_path / "post"
+    assert P.main([str(dump), "--dt", "1e-4", "--density", "2500", "--out", str(out),
+                   "--quiet"]) == 0
+    s = json.loads((out / "summary.json").read_text())
+    assert s["flux_unit"] == "kg/s" and s["density"] == 2500
+    assert s["flux_mean_all_planes"] == pytest.approx(inflow, rel=0.02)
+    ts, meta = read_table(out / "timeseries.csv")
+    assert "kg/s" in meta["flux"]
+    assert np.mean(ts["flux_z0.05"]) == pytest.approx(inflow, rel=0.02)
+    # without a density: volume fluxes, never the mass column
+    res = P.compute_profiles(str(dump), P.ProfileConfig(dt=1e-4, progress=False))
+    assert res.meta["flux_unit"] == "m^3/s" and "mass_flux" not in res.profile
+    for q in res.flux_mean.values():
+        assert q == pytest.approx(inflow / RHO, rel=0.02)
+
+
+def _layer_frames(n=4, pad=1e-4):
+    """Beads on a 1 mm lattice, 4 layers on the floor y = 0 (top at 4 mm), the box padded by
+    ``pad`` on every side as the chute's DEM box is."""
+    from pp_synth import lattice
+    pos = lattice([0, 0, 0], [SW, 4 * DP, 0.02], [DP, DP, DP])
+    box = [[-pad, SW + pad], [-pad, 0.018 + pad], [-pad, 0.02 + pad]]
+    vel = np.column_stack([np.zeros(len(pos)), np.zeros(len(pos)), np.full(len(pos), SU)])
+    return [make_frame(pos, vel, DP / 2, k * 100, box=box) for k in range(n)]
+
+
+def test_depth_is_measured_from_the_floor_not_the_box_padding(tmp_path):
+    """The DEM box is the mesh box padded by 1e-4 m: the depth (and its cells) start at the
+    floor --bed (default 0, the chute floor), not at the box's lower bound."""
+    dump = tmp_path / "layer.dump"
+    write_dump(dump, _layer_frames())
+    cfg = dict(dt=1e-4, t_start=0.0, progress=False)
+    res = P.compute_profiles(str(dump), P.ProfileConfig(**cfg))
+    assert res.meta["bed"] == 0.0 and res.fields.grid.lo[1] == 0.0
+    d = res.profile["depth"][np.isfinite(res.profile["depth"])]
+    np.testing.assert_allclose(d, 4 * DP, rtol=1e-9)
+    # every depth cell below the top is a full cell of the lattice: pi/6
+    ac = res.profile["alpha_cells"][np.isfinite(res.profile["alpha_cells"])]
+    np.testing.assert_allclose(ac, np.pi / 6, rtol=1e-9)
+    # the former default, the box's lower bound, is 0.1 mm off
+    old = P.compute_profiles(str(dump), P.ProfileConfig(bed=None, **cfg))
+    np.testing.assert_allclose(old.profile["depth"][np.isfinite(old.profile["depth"])],
+                               4 * DP + 1e-4, rtol=1e-9)
+    given = P.compute_profiles(str(dump), P.ProfileConfig(bed=1e-3, **cfg)).profile["depth"]
+    np.testing.assert_allclose(given[np.isfinite(given)], 3 * DP, rtol=1e-9)
+    # the command: default 0, 'box'
+    for args, h in (([], 4 * DP), (["--bed", "box"], 4.1e-3)):
+        out = tmp_path / f"o{len(args)}{h}"
+        assert P.main([str(dump), "--dt", "1e-4", "--t-start", "0", "--out", str(out),
+                       "--quiet", *args]) == 0
+        cols, _ = read_table(out / "profiles.csv")
+        assert np.nanmean(cols["depth"]) == pytest.approx(h, rel=1e-7), args
+
+
+def _header(path):
+    return [ln[1:].split(":", 1) for ln in path.read_text().splitlines() if ln.startswith("#")]
+
+
+def test_csv_headers_hold_plain_numbers_and_words(chute_dump, tmp_path):
+    """No numpy reprs (np.float64(...)) in the '# key: value' lines: a value is JSON (a
+    number, a list of numbers, null) or plain words."""
+    out = tmp_path / "post"
+    assert P.main([str(chute_dump), "--dt", str(DT), "--out", str(out), "--density", "2500",
+                   "--ref-origin", "0.05", "--ref-length", "0.05", "--cg-width", "1",
+                   "--quiet"]) == 0
+    for f in ("profiles.csv", "timeseries.csv", "cg_profiles.csv"):
+        meta = _header(out / f)
+        assert meta, f
+        for key, value in meta:
+            v = value.strip()
+            assert "np." not in v and "float64" not in v and "array(" not in v, (f, key, v)
+            try:
+                parsed = json.loads(v)
+            except ValueError:
+                assert not v.startswith("["), (f, key, v)
+                continue
+            flat = parsed if isinstance(parsed, list) else [parsed]
+            assert all(x is None or isinstance(x, (int, float)) for x in flat), (f, key, v)
+    _, meta = read_table(out / "profiles.csv")
+    assert [type(x) for x in json.loads(meta["bin_spacing"])] == [float] * 3
+    assert json.loads(meta["bin_spacing"]) == pytest.approx([2e-3, 1e-3, 2e-3])
+    assert json.loads(meta["window"])[1] == pytest.approx(0.49)
+    assert json.loads(meta["types"]) == [1] and float(meta["bed"]) == 0.0
+    assert float(meta["contraction_start"]) == 0.05
+    assert float(meta["contraction_end"]) == pytest.approx(0.1)
+
+
+def test_only_the_flowing_beads_count(tmp_path):
+    """Fixed wall particles (type 2, d_p/2, never moving; more of them than beads, and taller
+    than the flow) change nothing: profiles, depth, flux and count are those of the beads."""
+    yy, zz = np.meshgrid(np.arange(2.5e-4, 0.015, 5e-4), np.arange(2.5e-4, SL, 1e-3))
+    walls = np.concatenate([np.column_stack([np.full(yy.size, x), yy.ravel(), zz.ravel()])
+                            for x in (2.5e-4, SW - 2.5e-4)])
+    assert len(walls) > SN
+    box = [[0, SW], [0, 0.018], [0, SL]]
+    mixed = _stream_dump(tmp_path, "mixed.dump", 20, walls=walls, box=box)
+    beads = _stream_dump(tmp_path, "beads.dump", 20, box=box)
+    cfg = dict(dt=1e-4, density=RHO, progress=False)
+    a = P.compute_profiles(str(mixed), P.ProfileConfig(**cfg))
+    b = P.compute_profiles(str(beads), P.ProfileConfig(**cfg))
+    assert a.meta["dp"] == b.meta["dp"] == pytest.approx(DP)
+    np.testing.assert_array_equal(a.series["count"], SN)
+    for k in b.series:
+        np.testing.assert_allclose(a.series[k], b.series[k], rtol=1e-12, err_msg=k)
+    for k in ("alpha", "alpha_cells", "depth", "u", "q", "mass_flux", "Fr"):
+        np.testing.assert_allclose(a.profile[k], b.profile[k], rtol=1e-12, err_msg=k)
+    assert np.nanmax(a.profile["depth"]) < SH
+    # all types: the walls would dominate (d_p from their radii, depth to their top)
+    c = P.compute_profiles(str(mixed), P.ProfileConfig(types=None, **cfg))
+    assert c.meta["dp"] == pytest.approx(DP / 2) and c.series["count"][0] == SN + len(walls)
+    out = tmp_path / "post"
+    assert P.main([str(mixed), "--dt", "1e-4", "--types", "1", "--out", str(out),
+                   "--quiet"]) == 0
+    ts, _ = read_table(out / "timeseries.csv")
+    np.testing.assert_array_equal(ts["count"], SN)
+    assert P.main([str(mixed), "--dt", "1e-4", "--types", "2", "--t-start", "0", "--out",
+                   str(tmp_path / "walls"), "--quiet"]) == 0
+    ts, _ = read_table(tmp_path / "walls" / "timeseries.csv")
+    np.testing.assert_array_equal(ts["count"], len(walls))
