@@ -26,6 +26,14 @@ within one sigma.
 Command::
 
     python -m scripts.compare run/post/profiles.csv reference.csv --out run/post/compare
+
+``--reference-dir DIR`` adds every ``DIR/*.csv`` (files with a header but no data rows, such as
+a scene's ``reference/template.csv``, are skipped with a note). ``--ratio B`` (b_c/b_0) adds the
+1-D shallow-flow theory's regime (:func:`scripts.theory.predict`) for each upstream Froude
+number at hand -- the run's, and every reference series of ``Fr``/``Fr_gcos`` with a point at
+the contraction entrance -- in ``regime.json`` (the regime is a word, not a value of the schema).
+The theory's Froude number is ``u/sqrt(g cos(phi) h)``: a reference's ``Fr`` is converted with
+the run's inclination (``angle_deg`` of the profile CSV, or ``--angle``).
 """
 
 from __future__ import annotations
@@ -64,8 +72,10 @@ class Series:
     file: str = ""
 
 
-def read_reference(path: str | Path) -> list[Series]:
+def read_reference(path: str | Path, allow_empty: bool = False) -> list[Series]:
     """Parse and validate a reference CSV (see the module docstring for the schema).
+
+    ``allow_empty``: a file with a header but no data rows (a template) gives ``[]``.
 
     Raises:
         ReferenceError: missing columns, non-numeric cells, unsorted or repeated positions,
@@ -128,6 +138,8 @@ def read_reference(path: str | Path) -> list[Series]:
     if header is None:
         raise ReferenceError(f"{path}:1: empty reference file (no header)")
     if not groups:
+        if allow_empty:
+            return []
         raise ReferenceError(f"{path}: no data rows")
     out = []
     for (src, q, c), g in groups.items():
@@ -215,6 +227,71 @@ def compare(profile: dict[str, np.ndarray], reference: Sequence[Series],
     return rows
 
 
+def reference_files(folder: str | Path) -> list[Path]:
+    """The ``*.csv`` files of a reference folder, sorted by name."""
+    d = Path(folder)
+    if not d.is_dir():
+        raise FileNotFoundError(f"no reference folder {d}")
+    return sorted(d.glob("*.csv"))
+
+
+def load_references(files: Sequence[str | Path], folders: Sequence[str | Path] = ()
+                    ) -> tuple[list[Series], list[str]]:
+    """Series of the given files (which must have data) and of every ``*.csv`` in ``folders``
+    (templates without data rows are skipped) -> (series, notes on skipped files)."""
+    series: list[Series] = []
+    notes: list[str] = []
+    for f in files:
+        series += read_reference(f)
+    for d in folders:
+        for f in reference_files(d):
+            got = read_reference(f, allow_empty=True)
+            if not got:
+                notes.append(f"{f}: no data rows (a template): skipped")
+            series += got
+    return series, notes
+
+
+def upstream_value(x: np.ndarray, y: np.ndarray, at: float) -> float:
+    """``y`` at ``x = at`` (linear interpolation), NaN where it is not covered."""
+    return float(interpolate(x, y, np.array([at]))[0])
+
+
+def regimes(profile: dict[str, np.ndarray], reference: Sequence[Series], ratio: float,
+            angle_deg: float = 0.0, at: float = 0.0, coordinate: str = "x/L") -> list[dict]:
+    """The shallow-flow theory's regime (:func:`scripts.theory.predict`) for the upstream Froude
+    number of the run and of each ``Fr``/``Fr_gcos`` reference series, taken at ``coordinate =
+    at`` (default: the contraction entrance, x/L = 0), through ``b_c/b_0 = ratio``.
+
+    The theory's Froude number is ``Fr_gcos = u/sqrt(g cos(phi) h) = Fr / sqrt(cos phi)``.
+    """
+    from .theory import predict
+    cosf = float(np.cos(np.radians(angle_deg)))
+    cands: list[tuple[str, float, float]] = []          # (source, Fr, Fr_gcos)
+    if coordinate in profile:
+        x = profile[coordinate]
+        fr = upstream_value(x, profile["Fr"], at) if "Fr" in profile else np.nan
+        fg = (upstream_value(x, profile["Fr_gcos"], at) if "Fr_gcos" in profile
+              else fr / np.sqrt(cosf))
+        if np.isfinite(fg):
+            cands.append(("run", fr if np.isfinite(fr) else fg * np.sqrt(cosf), fg))
+    for s in reference:
+        if s.coordinate != coordinate or s.quantity not in ("Fr", "Fr_gcos"):
+            continue
+        hit = np.flatnonzero(np.isclose(s.position, at, rtol=0, atol=1e-9))
+        if not hit.size:
+            continue
+        v = float(s.value[hit[0]])
+        fr, fg = (v, v / np.sqrt(cosf)) if s.quantity == "Fr" else (v * np.sqrt(cosf), v)
+        cands.append((s.source, fr, fg))
+    out = []
+    for src, fr, fg in cands:
+        p = predict(fg, ratio)
+        out.append({"source": src, "at": {coordinate: at}, "Fr_upstream": fr,
+                    "Fr_gcos_upstream": fg, "angle_deg": angle_deg, **vars(p)})
+    return out
+
+
 NORM_KEYS = ["source", "quantity", "coordinate", "n", "n_outside", "L1", "L2", "max",
              "L1_rel", "L2_rel", "max_rel", "chi2", "within_1sigma"]
 
@@ -234,14 +311,31 @@ def main(argv: Sequence[str] | None = None) -> int:
     p = argparse.ArgumentParser(prog="python -m scripts.compare", description=__doc__,
                                 formatter_class=argparse.RawDescriptionHelpFormatter)
     p.add_argument("profile", help="the run's profile CSV (scripts.profiles output)")
-    p.add_argument("reference", nargs="+", help="reference CSV file(s) in the schema above")
+    p.add_argument("reference", nargs="*", help="reference CSV file(s) in the schema above")
+    p.add_argument("--reference-dir", action="append", default=[], metavar="DIR",
+                   help="also every DIR/*.csv (templates without data rows are skipped)")
+    p.add_argument("--ratio", type=float, help="b_c/b_0: write regime.json (shallow-flow theory "
+                   "for the upstream Froude numbers)")
+    p.add_argument("--angle", type=float, help="inclination [deg] for Fr -> Fr_gcos (default: "
+                   "the profile CSV's angle_deg)")
+    p.add_argument("--upstream-at", type=float, default=0.0, help="x/L of the upstream Froude "
+                   "number for the theory (default: %(default)s, the contraction entrance)")
     p.add_argument("--out", default="compare", help="output directory (default: %(default)s)")
     p.add_argument("--label", default="run", help="legend label of the run")
     p.add_argument("--no-plots", action="store_true")
     a = p.parse_args(argv)
+    if not a.reference and not a.reference_dir:
+        p.error("give reference CSV file(s) or --reference-dir")
     try:
-        prof, _ = read_table(a.profile)
-        refs = [s for r in a.reference for s in read_reference(r)]
+        prof, meta = read_table(a.profile)
+        refs, notes = load_references(a.reference, a.reference_dir)
+        for n in notes:
+            print(f"compare: {n}", file=sys.stderr)
+        if not refs:
+            # folders holding only templates: nothing to compare, not an error
+            print("compare: no reference data in " + ", ".join(map(str, a.reference_dir))
+                  + ": nothing compared", file=sys.stderr)
+            return 0
         rows = compare(prof, refs, a.profile)
     except (TableError, FileNotFoundError) as exc:
         print(f"compare: error: {exc}", file=sys.stderr)
@@ -251,18 +345,34 @@ def main(argv: Sequence[str] | None = None) -> int:
     print(out / "norms.csv")
     print(out / "norms.json")
     if not a.no_plots:
-        from .plots import plot_overlay
+        from .plots import contraction_marks, plot_overlay
         keys = sorted({(s.quantity, s.coordinate) for s in refs
                        if s.quantity in prof and s.coordinate in prof})
         for q, c in keys:
             ser = [vars(s) for s in refs if (s.quantity, s.coordinate) == (q, c)]
             safe = f"overlay_{q}_{c}".replace("/", "_over_")
-            print(plot_overlay(prof[c], prof[q], ser, out / f"{safe}.png", q, c, a.label))
+            print(plot_overlay(prof[c], prof[q], ser, out / f"{safe}.png", q, c, a.label,
+                               contraction_marks(meta, c)))
     for r in rows:
         print(f"{r['source']:>24s} {r['quantity']:>8s} vs {r['coordinate']:<4s} n={r['n']:<4d} "
               f"L1={r['L1']:.4g} L2={r['L2']:.4g} max={r['max']:.4g}")
+    if a.ratio is not None:
+        angle = a.angle
+        if angle is None:
+            try:
+                angle = float(meta.get("angle_deg", 0.0))
+            except ValueError:
+                angle = 0.0
+        reg = regimes(prof, refs, a.ratio, angle, a.upstream_at)
+        write_json(out / "regime.json", {"ratio": a.ratio, "theory": "scripts.theory (1-D "
+                                         "shallow flow, Fr = u/sqrt(g cos(phi) h))",
+                                         "regimes": reg})
+        print(out / "regime.json")
+        for r in reg:
+            print(f"{r['source']:>24s} Fr_gcos(x/L={a.upstream_at:g}) = "
+                  f"{r['Fr_gcos_upstream']:.3g}, b_c/b_0 = {a.ratio:g} (B_crit "
+                  f"{r['b_crit']:.3g}): {r['regime']}")
     return 0
-
 
 if __name__ == "__main__":
     raise SystemExit(main())

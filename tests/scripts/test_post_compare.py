@@ -1,6 +1,7 @@
 """compare: known norms on a synthetic reference; malformed references name the line."""
 
 import json
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -116,3 +117,84 @@ def test_theory_reference_round_trip(tmp_path):
     prof = {"z": d.position, "depth": d.value}
     rows = C.compare(prof, [d])
     assert rows[0]["max"] == 0.0 and rows[0]["n"] == d.position.size
+
+
+# ---- the chute scenes' reference folders: template, the paper's numbers, regime ----
+
+CASES = Path(__file__).resolve().parents[2] / "cases"
+PAPER = {"chuteDry": (2.5, 0.96), "chuteSlurry": (1.4, 0.35)}
+
+
+@pytest.mark.parametrize("scene", sorted(PAPER))
+def test_scene_reference_folders(scene):
+    """Each chute scene ships a template (no rows: skipped) and the paper's Fr numbers at the
+    contraction's entrance and end (x/L = 0, 1), source 'chute paper, section 3.2'."""
+    ref = CASES / scene / "reference"
+    assert C.read_reference(ref / "template.csv", allow_empty=True) == []
+    with pytest.raises(C.ReferenceError, match="no data rows"):
+        C.read_reference(ref / "template.csv")
+    (s,) = C.read_reference(ref / "paper.csv")
+    assert (s.quantity, s.coordinate, s.source) == ("Fr", "x/L", "chute paper, section 3.2")
+    np.testing.assert_array_equal(s.position, [0.0, 1.0])
+    np.testing.assert_array_equal(s.value, PAPER[scene])
+    series, notes = C.load_references([], [ref])
+    assert len(series) == 1 and len(notes) == 1 and "template" in notes[0]
+    assert (ref / "convert").stat().st_mode & 0o111
+
+
+def _xl_profile(tmp_path, fr0=2.0, fr1=1.0, angle=19.0):
+    xl = np.linspace(-0.5, 1.0, 16)
+    fr = np.interp(xl, [0.0, 1.0], [fr0, fr1])
+    p = tmp_path / "profiles.csv"
+    write_table(p, {"z": 0.05 + 0.1 * xl, "x/L": xl, "Fr": fr,
+                    "Fr_gcos": fr / np.sqrt(np.cos(np.radians(angle))),
+                    "depth": np.full(xl.size, 0.004)},
+                {"stream_axis": "z", "angle_deg": str(angle), "contraction_start": "0.05",
+                 "contraction_end": "0.15"})
+    return p
+
+
+@pytest.mark.parametrize("scene", sorted(PAPER))
+def test_reference_dir_norms_overlays_and_regime(tmp_path, scene):
+    """compare --reference-dir on a scene's folder: norms of the paper's series against a
+    synthetic run, the overlay PNG, and the shallow-flow theory's regime for the run's and the
+    paper's upstream Froude numbers (Fr -> Fr_gcos with the run's inclination)."""
+    from scripts import theory
+    fr0, fr1 = PAPER[scene]
+    prof = _xl_profile(tmp_path, fr0 + 0.1, fr1 - 0.2)
+    out = tmp_path / "post"
+    assert C.main([str(prof), "--reference-dir", str(CASES / scene / "reference"),
+                   "--ratio", "0.417", "--out", str(out), "--label", scene]) == 0
+    (row,) = json.loads((out / "norms.json").read_text())
+    assert (row["source"], row["quantity"], row["coordinate"], row["n"]) == \
+        ("chute paper, section 3.2", "Fr", "x/L", 2)
+    assert row["L1"] == pytest.approx(0.15) and row["max"] == pytest.approx(0.2)
+    assert (out / "overlay_Fr_x_over_L.png").stat().st_size > 5000
+    reg = json.loads((out / "regime.json").read_text())
+    assert reg["ratio"] == 0.417
+    by = {r["source"]: r for r in reg["regimes"]}
+    assert set(by) == {"run", "chute paper, section 3.2"}
+    c19 = np.sqrt(np.cos(np.radians(19.0)))
+    for src, fr in (("run", fr0 + 0.1), ("chute paper, section 3.2", fr0)):
+        r = by[src]
+        assert r["Fr_upstream"] == pytest.approx(fr)
+        assert r["Fr_gcos_upstream"] == pytest.approx(fr / c19)
+        p = theory.predict(fr / c19, 0.417)
+        assert r["regime"] == p.regime and r["b_crit"] == pytest.approx(p.b_crit)
+    # the theory chokes both of the paper's flows at b_c/b_0 = 0.417
+    assert by["chute paper, section 3.2"]["regime"] == "reservoir"
+
+
+def test_reference_dir_with_only_a_template_compares_nothing(tmp_path, capsys):
+    d = tmp_path / "reference"
+    d.mkdir()
+    (d / "template.csv").write_text("# fill me\n" + HEADER)
+    prof = _xl_profile(tmp_path)
+    assert C.main([str(prof), "--reference-dir", str(d), "--out", str(tmp_path / "o")]) == 0
+    err = capsys.readouterr().err
+    assert "template" in err and "nothing compared" in err
+    assert not (tmp_path / "o" / "norms.csv").exists()
+    # a malformed file in the folder is still an error naming the line
+    (d / "bad.csv").write_text(HEADER + "Fr,x/L,1,1,,a\nFr,x/L,0,1,,a\n")
+    assert C.main([str(prof), "--reference-dir", str(d), "--out", str(tmp_path / "o")]) == 2
+    assert f"{d / 'bad.csv'}:3:" in capsys.readouterr().err
