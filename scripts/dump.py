@@ -11,8 +11,10 @@ column. Times: LIGGGHTS writes timesteps, not times; pass ``dt`` to get ``frame.
 
 from __future__ import annotations
 
+import contextlib
 import glob
 import gzip
+import io
 import itertools
 import re
 import warnings
@@ -295,14 +297,39 @@ def iter_vtk(paths: PathLike | Sequence[PathLike], dt: float | None = None,
                     None if dt is None else timestep * dt, path)
 
 
-def write_vtk(path: PathLike, frame: Frame) -> None:
-    """Write a frame as a VTK point cloud (vertex cells) with every non-coordinate column."""
+def write_vtk(path: PathLike, frame: Frame, binary: bool = False, vectors: bool = False) -> None:
+    """Write a frame as a VTK point cloud (vertex cells) with every non-coordinate column.
+
+    The format follows the extension (``.vtk`` legacy, ``.vtu`` XML). ``binary``: compressed
+    binary (zlib for ``.vtu``) instead of ASCII; an empty frame is always written ASCII (meshio
+    cannot read an empty compressed array back). ``vectors``: component columns ``<b>x <b>y
+    <b>z`` (``vx vy vz``, ``fx fy fz``, ``omegax ...``) become one 3-vector ``<b>`` (what
+    ParaView glyphs and colours by; :func:`iter_vtk` splits them again) and ``id``/``type``
+    integers.
+    """
     import meshio
 
     pts = frame.positions()
     cells = [("vertex", np.arange(len(frame)).reshape(-1, 1))]
-    pdata = {c: frame[c] for c in frame.columns if c not in ("x", "y", "z")}
-    meshio.write(str(path), meshio.Mesh(pts, cells, point_data=pdata), binary=False)
+    names = [c for c in frame.columns if c not in ("x", "y", "z")]
+    pdata: dict[str, np.ndarray] = {}
+    for c in names:
+        base = c[:-1]
+        if vectors and c.endswith("x") and base and base + "y" in frame and base + "z" in frame:
+            pdata[base] = np.column_stack([frame[base + a] for a in "xyz"])
+        elif vectors and c[-1:] in ("y", "z") and c[:-1] and all(
+                c[:-1] + a in frame for a in "xyz"):
+            continue                                # part of the vector above
+        elif vectors and c in ("id", "type"):
+            pdata[c] = np.rint(frame[c]).astype(np.int64)
+        else:
+            pdata[c] = frame[c]
+    mesh = meshio.Mesh(pts, cells, point_data=pdata)
+    if binary and len(frame) > 0:
+        meshio.write(str(path), mesh, binary=True)
+    else:                       # without meshio's "ASCII only for debugging" note on stderr
+        with contextlib.redirect_stderr(io.StringIO()):
+            meshio.write(str(path), mesh, binary=False)
 
 
 def iter_frames(paths: PathLike | Sequence[PathLike], dt: float | None = None,

@@ -109,6 +109,25 @@ def test_vtk_round_trip(tmp_path):
             np.testing.assert_allclose(b[c], a[c], rtol=1e-6)
 
 
+def test_vtu_binary_vectors_round_trip(tmp_path):
+    """write_vtk(binary, vectors): vx vy vz -> one vector v (what ParaView glyphs by), id and
+    type integers, exact float64 values; iter_vtk splits the vector back into vx vy vz."""
+    import meshio
+
+    src = frames(2, 20)
+    for fr in src:
+        write_vtk(tmp_path / f"particles_{fr.timestep}.vtu", fr, binary=True, vectors=True)
+    m = meshio.read(tmp_path / "particles_100.vtu")
+    assert m.point_data["v"].shape == (21, 3) and "vx" not in m.point_data
+    assert m.point_data["id"].dtype.kind == "i"
+    got = list(iter_frames(str(tmp_path / "particles_*.vtu")))
+    assert [f.timestep for f in got] == [0, 100]
+    for a, b in zip(src, got):
+        np.testing.assert_array_equal(b.positions(), a.positions())
+        for c in ("id", "type", "vx", "vy", "vz", "radius"):
+            np.testing.assert_array_equal(b[c], a[c])
+
+
 LIGGGHTS_IN = """atom_style granular
 atom_modify map array
 boundary f f f
