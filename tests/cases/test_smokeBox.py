@@ -1,11 +1,16 @@
 """The coupled chain end to end (cases/smokeBox): the solver opens LIGGGHTS in
 its own process, advances a few coupling intervals and reads every particle
-back, serial and on 2 MPI ranks; what the particles gain the fluid loses."""
+back, serial and on 2 MPI ranks; what the particles gain the fluid loses. The
+run ends with the files ParaView opens: smokeBox.foam and the particles'
+dem/out/particles.pvd at the fluid's times."""
 from __future__ import annotations
+
+import re
 
 import pytest
 
 from foamcase import copy_case, log_numbers, run
+from vtkfiles import check_against_dumps
 
 
 # ranks, DEM processor grid (None: aligned with OpenFOAM's; "2 1 1": crossed,
@@ -27,6 +32,14 @@ def test_smoke_coupled_chain(tmp_path, ranks, grid):
     assert max(log_numbers(log, "volume error")) < 1e-12
     assert max(log_numbers(log, "momentum error")) < 1e-12
     assert (case / "dem/out/dump.500.liggghts").is_file()
+    # ParaView: the fluid's smokeBox.foam, the dumps' particles at step x dem/timeStep (2e-6 s)
+    assert (case / "smokeBox.foam").is_file()
+    frames = check_against_dumps(case, 2e-6)
+    fluid = sorted(float(d.name) for d in case.iterdir()
+                   if d.is_dir() and re.fullmatch(r"[0-9.]+(e-?[0-9]+)?", d.name))
+    assert fluid == pytest.approx([0, 5e-4, 1e-3])
+    assert [t for t, _ in frames] == pytest.approx(fluid, abs=1e-12)   # the fluid's instants
+    assert "particlevtk: 3 frame(s) converted" in out
     misfits = log_numbers(log, "misfits routed")
     if grid:
         assert min(misfits[1:]) > 0.2 * atoms[-1]

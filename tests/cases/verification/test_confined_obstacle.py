@@ -43,6 +43,7 @@ def test_confined_sphere_drag(tmp_path, row):
     wall = time.perf_counter() - t0
     line = [ln for ln in proc.stdout.splitlines() if ln.startswith("confinedSphere:")][-1]
     cd = float(line.split()[6])
+    assert (out / f"{out.name}.foam").is_file()          # what ParaView opens the run with
     err = (cd - ref) / ref
     print(f"{regime} {method} n={n}: Cd {cd:.5g}, reference {ref:.5g}, error {err:+.3%}, "
           f"{wall:.0f} s")
