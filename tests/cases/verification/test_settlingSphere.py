@@ -65,3 +65,27 @@ def test_settling_velocity(tmp_path, row):
           f"{terminal_err:.2e}, history error {history_err:.2e}")
     assert terminal_err < TOL_TERMINAL
     assert history_err < TOL_HISTORY
+
+
+def test_particle_dumps_for_paraview(tmp_path):
+    """Without dem/variables/dumpEvery the case writes no dumps and Allrun only the fluid's
+    settlingSphere.foam; with it, LIGGGHTS dumps every dumpEvery steps and Allrun converts them
+    (dem/out/particles.pvd) at the fluid's times, the sphere included."""
+    from vtkfiles import check_against_dumps
+
+    case = copy_case("verification/settlingSphere", tmp_path)
+    set_entry(case, "system/controlDict", "endTime", 0.01)
+    set_entry(case, "system/controlDict", "writeInterval", 0.005)
+    out = run(["./Allrun"], cwd=case).stdout
+    assert "no particle dumps" in out and (case / "settlingSphere.foam").is_file()
+    assert not list((case / "dem/out").glob("dump*"))
+
+    run(["./Allclean"], cwd=case)
+    set_entry(case, "constant/couplingProperties", "dem/variables/dumpEvery", 250)
+    out = run(["./Allrun"], cwd=case).stdout
+    assert "particlevtk: 5 frame(s) converted" in out
+    frames = check_against_dumps(case, 1e-5)
+    assert [t for t, _ in frames] == pytest.approx([0, 0.0025, 0.005, 0.0075, 0.01])
+    fluid = sorted(float(d.name) for d in case.iterdir() if d.is_dir() and d.name[0].isdigit())
+    assert fluid == pytest.approx([0, 0.005, 0.01])
+    assert all(any(abs(t - f) < 1e-12 for f, _ in frames) for t in fluid)  # the fluid's instants
