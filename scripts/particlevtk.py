@@ -207,7 +207,7 @@ def report(s: Summary, case: Path) -> str:
                      f", {s.removed_frames} stale frame(s) removed" if s.removed_frames else ""])
     return (f"particlevtk: {s.converted_frames} frame(s) converted from {s.converted_files} "
             f"dump file(s), {s.unchanged} unchanged{extra}; ParaView: "
-            f"{os.path.relpath(s.pvd, case)} ({len(s.frames)} frames, t = {t0:.6g} .. {t1:.6g} s)"
+            f"{os.path.relpath(s.pvd, case)} ({len(s.frames)} frame(s), t = {t0:.6g} .. {t1:.6g} s)"
             f"{foam}")
 
 
