@@ -13,6 +13,8 @@ Modules (each usable as a library; the ones marked *cmd* also as ``python -m scr
 * :mod:`scripts.plots`     -- *cmd* plotting (matplotlib, Agg backend).
 * :mod:`scripts.compare`   -- *cmd* run profiles vs. reference CSV: error norms + overlays.
 * :mod:`scripts.theory`    -- *cmd* 1-D shallow granular flow through a contraction.
+* :mod:`scripts.shallow`   -- *cmd* width-averaged shallow granular model of the chute (FV).
+* :mod:`scripts.shallowmap` -- *cmd* regime map (F0, b_c/b_0): theory, the model, DEM runs.
 * :mod:`scripts.bridging`  -- *cmd* jam (bridge/arch) detection at an opening.
 
 See ``scripts/README.md``.
@@ -20,5 +22,5 @@ See ``scripts/README.md``.
 
 __all__ = [
     "dump", "foam", "grid", "averaging", "coarse", "steady",
-    "profiles", "plots", "compare", "theory", "bridging", "tables",
+    "profiles", "plots", "compare", "theory", "bridging", "tables", "shallow", "shallowmap",
 ]
