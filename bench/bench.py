@@ -313,6 +313,61 @@ def chute_stages(work: Path, quick: bool) -> dict:
                 wall=res["wall"], reused=1 - sum(built) / max(sum(n), 1))
 
 
+# the chute's walls: the same dry chute and inflow with its walls as they were (every wall an STL
+# face, the input of BEFORE_WALLS) and as they are (planes as primitive walls), then with the
+# paper's particle contraction walls and a particle floor: the DEM's cost per simulated second
+BEFORE_WALLS = "7ef9974"     # the last commit whose chute input had only STL walls
+CHUTE_WALL_VARIANTS = [
+    ("STL walls (before)", "before", 0, 0),
+    ("primitive planes + STL contraction", "now", 0, 0),
+    ("primitive planes + particle contraction walls", "now", 1, 0),
+    ("+ particle floor (d_p/2)", "now", 1, 1),
+]
+
+
+def chute_walls(work: Path, quick: bool) -> list[dict]:
+    """cases/chuteDry's small preset, serial, shortened; each variant twice, alternated (the
+    fastest of each kept: a load spike only slows a run)."""
+    t_end = 0.05 if quick else 0.3
+    old = subprocess.run(["git", "-C", str(ROOT), "show",
+                          f"{BEFORE_WALLS}:cases/chuteShared/in.liggghts"],
+                         capture_output=True, text=True)
+    if old.returncode != 0:
+        raise RunError(f"git show {BEFORE_WALLS}: {old.stderr.strip()}")
+    best: dict[str, dict] = {}
+    for rep in range(1 if quick else 2):
+        for label, which, walls, floor in CHUTE_WALL_VARIANTS:
+            case = copy_case("chuteDry", work / f"walls-{which}-{walls}{floor}-{rep}")
+            preset = case / "presets" / "small"
+            text = re.sub(r"(?m)^(\s*endTime\s+)[^;]*;", rf"\g<1>{t_end};", preset.read_text())
+            text = re.sub(r"(?m)^(\s*writeInterval\s+)[^;]*;", rf"\g<1>{t_end};", text, count=1)
+            text = text.replace("dumpEvery 1000;",
+                                f"dumpEvery 1000; wallParticles {walls}; floorParticles {floor};")
+            preset.write_text(text)
+            if which == "before":
+                (case / "dem").mkdir(exist_ok=True)
+                (case / "dem/in.before.liggghts").write_text(old.stdout)
+                cp = case / "constant/couplingProperties"
+                cp.write_text(re.sub(r'input\s+"[^"]*";', 'input "dem/in.before.liggghts";',
+                                     cp.read_text()))
+            res = timed(["./Allrun", "small"], case, "log.Allrun", timeout=1800)
+            log = (case / "log.vansDemFoam").read_text()
+            ts = timing_summary(log)
+            beads = len(np.loadtxt(sorted((case / "dem/out").glob("dump.*.liggghts"),
+                                          key=lambda f: int(f.name.split(".")[1]))[-1],
+                                   skiprows=9, ndmin=2))
+            atoms = int(re.findall(r"DEM: atoms (\d+)", log)[-1])
+            row = dict(variant=label, t_end=t_end, dem_s=ts["DEM"], loop_s=ts["loop"],
+                       beads=beads, atoms=atoms, wall=res["wall"])
+            if label not in best or row["dem_s"] < best[label]["dem_s"]:
+                best[label] = row
+    rows = [best[label] for label, *_ in CHUTE_WALL_VARIANTS]
+    for r in rows:
+        r["dem_per_simulated_s"] = r["dem_s"] / t_end
+        r["ratio_to_before"] = r["dem_s"] / rows[0]["dem_s"]
+    return rows
+
+
 # ----------------------------------------------------------------------------
 # the bed: a packed lattice of beads at rest in a closed box of water (coupled),
 # built from cases/smokeBox; the timing, scaling, memory and standalone cases
@@ -571,6 +626,8 @@ def main(argv=None) -> int:
     R["fb_stages"] = fluidbed_stages(work, q)
     stamp("where the time goes: chuteSlurry small")
     R["chute_stages"] = safe_run("chuteSlurry small", chute_stages, work, q)
+    stamp("where the time goes: the chute's walls")
+    R["chute_walls"] = safe_run("chuteDry walls", chute_walls, work, q)
     # the recommended interval: the longest of the sweep within its tolerance
     ok = [r["spc"] for r in R["fluidbed"] if r["knob"] in ("baseline", "coupling interval")
           and r["dt"] == FB_BASE["dt"] and r["error"] <= report.TOL["fluidbed"]]

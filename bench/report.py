@@ -261,6 +261,19 @@ def write(R: dict, out: Path) -> None:
         L.append(table(["loop [s]"] + [f"{n} %" for n in names]
                        + ["other %", "coupling %", "kernels reused", "DEM particle-steps/s"],
                        [[g(t["loop"])] + shares(t, [f"{100 * ch['reused']:.0f} %"])]) + "\n")
+    cw = R.get("chute_walls")
+    if cw:
+        L.append(f"The chute's walls (cases/chuteDry, preset `small`, serial, t = "
+                 f"{g(cw[0]['t_end'])} s, the fastest of the alternated repeats): every wall an "
+                 f"STL face as before (commit {R.get('before_walls', '7ef9974')}), the planes as "
+                 "LIGGGHTS primitive walls, then the paper's contraction walls and a floor of "
+                 "fixed particles (d_p/2). DEM seconds per simulated second, and against the "
+                 "first row:\n")
+        L.append(table(["walls", "beads at the end", "atoms (with fixed)", "DEM [s]",
+                        "DEM s per simulated s", "× before"],
+                       [[r["variant"], f"{r['beads']:,}", f"{r['atoms']:,}", g(r["dem_s"]),
+                         g(r["dem_per_simulated_s"]), f"{r['ratio_to_before']:.2f}"]
+                        for r in cw]) + "\n")
     L.append(f"Targets (issue 9): coupling stages ≤ 5 % of the wall time at the recommended interval "
              f"(packed bed: {pct(ref['timing']['coupling'] / ref['timing']['loop'])} at spc "
              f"{ref['spc']}"

@@ -1,0 +1,52 @@
+"""scripts.chutecase: the geometry-derived DEM variables and the wall-particle options it
+hands to meshes/make."""
+from __future__ import annotations
+
+import shutil
+
+import pytest
+
+from foamcase import CASES
+
+from scripts import chutecase
+
+
+@pytest.fixture
+def case(tmp_path):
+    c = tmp_path / "chuteDry"
+    shutil.copytree(CASES / "chuteDry/constant", c / "constant")
+    return c
+
+
+def test_no_wall_particles_by_default(case):
+    assert chutecase.wall_particle_args(case, {"d_p": 1e-3}) == []
+
+
+def test_wall_particles_are_half_a_bead_heavy_type_2_in_the_dem_box(case):
+    chutecase.set_entry(case, chutecase.COUPLING, "dem/variables/wallParticles", 1)
+    a = chutecase.wall_particle_args(case, {"d_p": 2e-3})
+    opt = dict(zip(a[::2], a[1::2]))
+    assert opt["--wall-particles"] == "contractionWalls"
+    assert float(opt["--d-w"]) == pytest.approx(1e-3)                  # d_w = d_p/2 (Table 1)
+    assert float(opt["--wall-density"]) == pytest.approx(2500 * chutecase.WALL_DENSITY_FACTOR)
+    assert opt["--wall-type"] == "2" and opt["--atom-types"] == "2"
+    assert float(opt["--box-pad"]) == chutecase.DEM_BOX_PAD
+
+
+def test_bad_switch_names_the_file_and_key(case):
+    chutecase.set_entry(case, chutecase.COUPLING, "dem/variables/wallParticles", 2)
+    with pytest.raises(ValueError, match=r"couplingProperties: dem/variables/wallParticles "
+                                         r"must be 0 or 1"):
+        chutecase.wall_particle_args(case, {"d_p": 1e-3})
+
+
+@pytest.mark.parametrize("start, planar", [(None, 1), (0.05, 0)])
+def test_side_walls_are_planes_unless_a_narrow_exit_follows(case, start, planar):
+    (case / "0").mkdir()
+    geo = {"gravity": [0.0, -9.27, 3.19],
+           "parameters": {"gate_height": 0.011, "height": 0.018, "d_p": 1e-3, "width": 0.06,
+                          "length": 0.32, "contraction_length": 0.204,
+                          "contraction_start": start}}
+    chutecase.sync_geometry(case, geo)
+    var = chutecase.read_dict(case / chutecase.COUPLING)["dem"]["variables"]
+    assert var["sidePlanar"] == planar and var["b0"] == pytest.approx(0.06)
