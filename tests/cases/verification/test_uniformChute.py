@@ -21,7 +21,7 @@ def uniform(tmp_path_factory):
     shutil.copytree(CASES / "verification/uniformChute", case)
     out = run("NX=12 NZ=24 ./Allrun 1.5 0 0.5", cwd=case, timeout=900).stdout
     print(out)
-    return json.loads((case / "results/summary.json").read_text())
+    return json.loads((case / "post/summary.json").read_text())
 
 
 def test_smooth_floor_keeps_accelerating(uniform):
