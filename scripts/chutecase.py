@@ -246,7 +246,9 @@ def sync_geometry(case: Path, geo: Mapping[str, Any]) -> None:
         + par["contraction_length"]
     side_planar = 1 if end >= par["length"] * (1 - 1e-12) else 0
     values = {"dp": par["d_p"], "b0": par["width"], "hGate": gate,
-              "chuteLength": par["length"], "sidePlanar": side_planar}
+              "chuteLength": par["length"], "sidePlanar": side_planar,
+              "contractionStart": end - par["contraction_length"], "contractionEnd": end,
+              "bc": par["exit_ratio"] * par["width"]}
     for k, v in values.items():
         set_entry(case, COUPLING, f"dem/variables/{k}", v if isinstance(v, int) else float(v))
     p0 = case / "0/p"
