@@ -45,8 +45,12 @@ def test_side_walls_are_planes_unless_a_narrow_exit_follows(case, start, planar)
     (case / "0").mkdir()
     geo = {"gravity": [0.0, -9.27, 3.19],
            "parameters": {"gate_height": 0.011, "height": 0.018, "d_p": 1e-3, "width": 0.06,
-                          "length": 0.32, "contraction_length": 0.204,
+                          "length": 0.32, "contraction_length": 0.204, "exit_ratio": 0.417,
                           "contraction_start": start}}
     chutecase.sync_geometry(case, geo)
     var = chutecase.read_dict(case / chutecase.COUPLING)["dem"]["variables"]
     assert var["sidePlanar"] == planar and var["b0"] == pytest.approx(0.06)
+    z0 = 0.32 - 0.204 if start is None else start
+    assert var["contractionStart"] == pytest.approx(z0)
+    assert var["contractionEnd"] == pytest.approx(z0 + 0.204)
+    assert var["bc"] == pytest.approx(0.417 * 0.06)
