@@ -222,30 +222,29 @@ class Friction:
             1.0 + self.beta * np.asarray(h, float) / (self.A * self.d_p * x))
 
     def implicit(self, qs: np.ndarray, h: np.ndarray, dt: float, gn: float,
-                 iterations: int = 3) -> np.ndarray:
+                 iterations: int = 2) -> np.ndarray:
         """|q| after the friction of a step, implicitly: the root x in [0, qs] of
         ``x + dt g_n h mu(h, x / (h sqrt(g_n h))) = qs``, or 0 where the static ``mu(h, 0)``
         holds the cell. mu grows with Fr and is concave in it, so the root is unique and
         Newton from the explicit guess ``qs - dt g_n h mu(qs)`` (left of it) converges
-        monotonically. Evaluating mu at the end of the step matters: an explicit mu misses a
-        steady uniform state by O(dt g sin(phi) / u), which is not small."""
-        k = dt * gn * h
-        hc = h * np.sqrt(gn * h)
-        a = self.beta * h / (self.A * self.d_p)
-        d = self.tan2 - self.tan1
-
-        def mu_and_slope(x: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-            fr = x / hc + self.gamma
-            X = np.maximum(fr, self.beta)
-            mu = self.tan1 + d * X / (X + a)
-            return mu, np.where(fr > self.beta, d * a / ((X + a) ** 2 * hc), 0.0)
-
-        mu0 = self.tan1 + d * max(self.gamma, self.beta) / (max(self.gamma, self.beta) + a)
-        moving = qs > k * mu0
-        x = np.maximum(qs - k * mu_and_slope(qs)[0], 0.0)
+        monotonically (two iterations: round-off for steps of the CFL size). Evaluating mu at
+        the end of the step matters: an explicit mu misses a steady uniform state by
+        O(dt g sin(phi) / u), which is not small."""
+        t1, d, beta, gamma = self.tan1, self.tan2 - self.tan1, self.beta, self.gamma
+        k = (dt * gn) * h
+        ihc = 1.0 / (h * np.sqrt(gn * h))
+        a = (beta / (self.A * self.d_p)) * h
+        g0 = max(gamma, beta)
+        moving = qs > k * (t1 + d * g0 / (g0 + a))
+        X = np.maximum(qs * ihc + gamma, beta)
+        x = np.maximum(qs - k * (t1 + d * X / (X + a)), 0.0)
         for _ in range(iterations):
-            mu, dmu = mu_and_slope(x)
-            x = np.minimum(np.maximum(x - (x + k * mu - qs) / (1.0 + k * dmu), 0.0), qs)
+            fr = x * ihc + gamma
+            X = np.maximum(fr, beta)
+            Xa = X + a
+            slope = (fr > beta) * (d * a * ihc) / (Xa * Xa)
+            x = np.minimum(np.maximum(x - (x + k * (t1 + d * X / Xa) - qs) / (1.0 + k * slope),
+                                      0.0), qs)
         return np.where(moving, x, 0.0)
 
     def describe(self) -> str:
@@ -710,7 +709,7 @@ class Model:
 
     def run_steady(self, tol: float = 1e-5, t_max: float | None = None, check_every: int = 25,
                    stop: Callable[["Model"], str | None] | None = None,
-                   polish_below: float | None = 3e-2) -> Steady:
+                   polish_below: float | None = 0.1) -> Steady:
         """March to a steady state: stop when the residual -- the largest relative change of h
         and q per transit time L/max(|u|+c), over ``check_every`` steps -- is below ``tol``,
         or at ``t_max`` (default 200 transit times of the inflow), or when ``stop(model)``
