@@ -957,7 +957,7 @@ def profile_figure(results: Sequence[tuple[Result, str]], channel: Channel, titl
 
 
 def write_outputs(out: Path, results: Sequence[tuple[Result, str]], channel: Channel,
-                  meta: Mapping[str, Any], phi: float) -> list[Path]:
+                  meta: Mapping[str, Any], phi: float, plot: bool = True) -> list[Path]:
     from .compare import write_reference
     from .tables import write_json, write_table
     out.mkdir(parents=True, exist_ok=True)
@@ -973,10 +973,11 @@ def write_outputs(out: Path, results: Sequence[tuple[Result, str]], channel: Cha
         r = out / f"reference_{lab}.csv"
         write_reference(r, reference_series(res, channel, f"shallow model ({lab})", phi))
         paths += [p, r]
-    fig = profile_figure(results, channel, meta.get("title", ""), meta.get("lid"))
-    png = out / "profiles.png"
-    fig.savefig(png, dpi=130)
-    paths.append(png)
+    if plot:
+        fig = profile_figure(results, channel, meta.get("title", ""), meta.get("lid"))
+        png = out / "profiles.png"
+        fig.savefig(png, dpi=130)
+        paths.append(png)
     js = out / "summary.json"
     write_json(js, {"inputs": dict(meta), "results": {lab: res.summary() for res, lab in results}})
     paths.append(js)
@@ -1027,7 +1028,7 @@ def build_parser() -> argparse.ArgumentParser:
     n.add_argument("--limiter", choices=LIMITERS, default="mc")
     n.add_argument("--g", type=float, default=G)
     n.add_argument("--out", default="shallow", help="output folder (default: %(default)s)")
-    n.add_argument("--no-plot", action="store_true")
+    n.add_argument("--no-plot", action="store_true", help="CSV and JSON only, no PNG")
     return p
 
 
@@ -1074,9 +1075,8 @@ def main(argv: Sequence[str] | None = None) -> int:
             "model_h_in": inflow[0], "model_q_in": inflow[1], "cells": a.cells,
             "initial": a.initial, "lid": lid, "constants": str(a.constants or CONSTANTS),
             "constants_status": str(const.get("status", ""))}
-    if not a.no_plot:
-        for p in write_outputs(Path(a.out), results, ch, meta, phi):
-            print(p)
+    for p in write_outputs(Path(a.out), results, ch, meta, phi, plot=not a.no_plot):
+        print(p)
     return 0
 
 
