@@ -46,8 +46,10 @@ def make_case(base: str, dest: Path) -> Path:
 
 
 def same_tree(a: Path, b: Path) -> list[str]:
-    """Files that differ (or exist on one side only) between two folders."""
-    cmp = filecmp.dircmp(a, b)
+    """Files that differ (or exist on one side only) between two folders; the ParaView
+    converter's index (modification times of the dumps it read, not simulation output) is not
+    compared."""
+    cmp = filecmp.dircmp(a, b, ignore=filecmp.DEFAULT_IGNORES + ["index.json"])
     bad = [f"{a.name}/{n}" for n in cmp.diff_files + cmp.left_only + cmp.right_only]
     for sub in cmp.common_dirs:
         bad += same_tree(a / sub, b / sub)

@@ -2,9 +2,10 @@
 no walls, a 5 d_p layer, the chute's beads and contact law, LIGGGHTS serial). The paper chose
 19 deg so that the flow without the contraction is "as uniform as possible"; which floor gives
 that is a property of the DEM model, measured here: on the smooth plane (mu = 0.344 =
-tan 19 deg) the layer keeps accelerating, on a floor of d_p/2 particles (the chute presets'
-floorParticles) it reaches a steady uniform flow. Steady: |du/dt| over the last third below
-0.05 m/s2 (1.6 % of g sin phi); accelerating: above 0.2 m/s2."""
+tan 19 deg) the layer is still accelerating after 1.5 s, on a floor of d_p/2 particles (the
+chute presets' floorParticles) it reaches a steady uniform flow. Steady: |du/dt| over the last
+third below 0.05 m/s2 (1.6 % of g sin phi); accelerating: above 0.1 m/s2 and faster by half
+than the steady layer."""
 from __future__ import annotations
 
 import json
@@ -26,7 +27,8 @@ def uniform(tmp_path_factory):
 
 def test_smooth_floor_keeps_accelerating(uniform):
     s = uniform["0"]
-    assert s["state"] == "accelerating" and s["accel_last_third"] > 0.2
+    assert s["state"] == "accelerating" and s["accel_last_third"] > 0.1
+    assert s["u_end"] > 1.5 * uniform["0.5"]["u_end"]
 
 
 def test_half_diameter_particle_floor_is_steady(uniform):
