@@ -274,6 +274,8 @@ def write(R: dict, out: Path) -> None:
                        [[r["variant"], f"{r['beads']:,}", f"{r['atoms']:,}", g(r["dem_s"]),
                          g(r["dem_per_simulated_s"]), f"{r['ratio_to_before']:.2f}"]
                         for r in cw]) + "\n")
+        if R.get("chute_walls_note"):
+            L.append(f"({R['chute_walls_note']}.)\n")
     L.append(f"Targets (issue 9): coupling stages ≤ 5 % of the wall time at the recommended interval "
              f"(packed bed: {pct(ref['timing']['coupling'] / ref['timing']['loop'])} at spc "
              f"{ref['spc']}"
