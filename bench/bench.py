@@ -332,11 +332,11 @@ def chute_walls(work: Path, quick: bool) -> list[dict]:
     old = subprocess.run(["git", "-C", str(ROOT), "show",
                           f"{BEFORE_WALLS}:cases/chuteShared/in.liggghts"],
                          capture_output=True, text=True)
-    if old.returncode != 0:
-        raise RunError(f"git show {BEFORE_WALLS}: {old.stderr.strip()}")
+    # a clone without that history (shallow) measures the rest against the primitive planes
+    variants = [v for v in CHUTE_WALL_VARIANTS if v[1] != "before" or old.returncode == 0]
     best: dict[str, dict] = {}
     for rep in range(1 if quick else 2):
-        for label, which, walls, floor in CHUTE_WALL_VARIANTS:
+        for label, which, walls, floor in variants:
             case = copy_case("chuteDry", work / f"walls-{which}-{walls}{floor}-{rep}")
             preset = case / "presets" / "small"
             text = re.sub(r"(?m)^(\s*endTime\s+)[^;]*;", rf"\g<1>{t_end};", preset.read_text())
@@ -361,10 +361,11 @@ def chute_walls(work: Path, quick: bool) -> list[dict]:
                        beads=beads, atoms=atoms, wall=res["wall"])
             if label not in best or row["dem_s"] < best[label]["dem_s"]:
                 best[label] = row
-    rows = [best[label] for label, *_ in CHUTE_WALL_VARIANTS]
+    rows = [best[label] for label, *_ in variants]
     for r in rows:
         r["dem_per_simulated_s"] = r["dem_s"] / t_end
         r["ratio_to_before"] = r["dem_s"] / rows[0]["dem_s"]
+        r["baseline"] = rows[0]["variant"]
     return rows
 
 

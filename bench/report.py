@@ -268,7 +268,7 @@ def write(R: dict, out: Path) -> None:
                  f"STL face as before (commit {R.get('before_walls', '7ef9974')}), the planes as "
                  "LIGGGHTS primitive walls, then the paper's contraction walls and a floor of "
                  "fixed particles (d_p/2). DEM seconds per simulated second, and against the "
-                 "first row:\n")
+                 f"first row ({cw[0].get('baseline', cw[0]['variant'])}):\n")
         L.append(table(["walls", "beads at the end", "atoms (with fixed)", "DEM [s]",
                         "DEM s per simulated s", "× before"],
                        [[r["variant"], f"{r['beads']:,}", f"{r['atoms']:,}", g(r["dem_s"]),

@@ -54,3 +54,7 @@ def test_bench_quick(tmp_path):
                                     for a, b in R["ranks_alone"])
     ch = R["chute_stages"]
     assert ch and ch["particles"] > 0 and _finite(ch["timing"]["coupling"])
+    cw = R["chute_walls"]
+    assert cw and all(_finite(r["dem_s"]) and r["dem_s"] > 0 and r["beads"] > 0 for r in cw)
+    assert cw[-1]["atoms"] > cw[-1]["beads"]          # the particle floor and walls are there
+
