@@ -28,6 +28,8 @@ from typing import Sequence
 
 import numpy as np
 
+from .chutecase import read_dict
+from .compare import read_reference
 from .tables import read_table
 
 ENTRANCE = (-0.05, 0.05)
@@ -47,17 +49,14 @@ def paper_froude(case: Path) -> dict[float, float]:
     scene of the same mode, chuteDry or chuteSlurry; empty when absent)."""
     f = case / "reference/paper.csv"
     if not f.is_file() and (case / "constant/couplingProperties").is_file():
-        dry = "mode                dry;" in (case / "constant/couplingProperties").read_text()
+        dry = str(read_dict(case / "constant/couplingProperties").get("mode")) == "dry"
         f = PROJECT / "cases" / ("chuteDry" if dry else "chuteSlurry") / "reference/paper.csv"
-    out: dict[float, float] = {}
     if not f.is_file():
-        return out
-    for line in f.read_text().splitlines():
-        if line.startswith("#") or line.startswith("quantity"):
-            continue
-        parts = line.split(",")
-        if len(parts) >= 4 and parts[0] == "Fr" and parts[1] == "x/L":
-            out[float(parts[2])] = float(parts[3])
+        return {}
+    out: dict[float, float] = {}
+    for series in read_reference(f):
+        if series.quantity == "Fr" and series.coordinate == "x/L":
+            out.update(zip(series.position.tolist(), series.value.tolist()))
     return out
 
 
