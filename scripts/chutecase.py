@@ -36,6 +36,8 @@ import sys
 from pathlib import Path
 from typing import Any, Iterator, Mapping, Sequence
 
+from meshes.chute import Chute
+
 PROJECT = Path(__file__).resolve().parents[1]
 COUPLING = "constant/couplingProperties"
 #: the DEM box is the fluid mesh's grown by this on every side (in.liggghts: variable pad)
@@ -241,14 +243,13 @@ def sync_geometry(case: Path, geo: Mapping[str, Any]) -> None:
     gate = par["gate_height"] if par["gate_height"] is not None else par["height"]
     # the side walls are the planes x = +-b0/2 unless a narrower exit section follows the
     # contraction (then they are STL faces)
-    start = par["contraction_start"]
-    end = (par["length"] - par["contraction_length"] if start is None else start) \
-        + par["contraction_length"]
-    side_planar = 1 if end >= par["length"] * (1 - 1e-12) else 0
-    values = {"dp": par["d_p"], "b0": par["width"], "hGate": gate,
-              "chuteLength": par["length"], "sidePlanar": side_planar,
-              "contractionStart": end - par["contraction_length"], "contractionEnd": end,
-              "bc": par["exit_ratio"] * par["width"]}
+    chute = Chute(**par)                          # the geometry's own derived positions
+    end = chute.z_contraction_end
+    side_planar = 1 if end >= chute.length * (1 - 1e-12) else 0
+    values = {"dp": chute.d_p, "b0": chute.width, "hGate": gate,
+              "chuteLength": chute.length, "sidePlanar": side_planar,
+              "contractionStart": chute.z_contraction_start, "contractionEnd": end,
+              "bc": chute.exit_width}
     for k, v in values.items():
         set_entry(case, COUPLING, f"dem/variables/{k}", v if isinstance(v, int) else float(v))
     p0 = case / "0/p"
