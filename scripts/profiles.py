@@ -49,9 +49,10 @@ import numpy as np
 from .averaging import BinAverager, BinFields, cross_section
 from .coarse import CGProfile
 from .compare import error_norms
-from .dump import Frame, iter_frames
+from .dump import Frame, expand_paths, iter_frames
 from .grid import Axes, Grid
 from .plots import Figure, contraction_marks, profiles_figure, series_figure
+from .progressbar import ProgressBar
 from .steady import SteadyResult, detect_many, slab_flux
 from .tables import write_json, write_table
 
@@ -108,21 +109,17 @@ class ProfileResult:
     flux_mean: dict[str, float] = field(default_factory=dict)   # flux series over the window
 
 
-class _Progress:
-    def __init__(self, label: str, enabled: bool):
-        self.label, self.enabled, self.t0, self.n, self.np = label, enabled, time.time(), 0, 0
+def _file_progress(paths: str | Sequence[str], label: str, enabled: bool):
+    """A progress bar over the dump files (stderr), and the tick of each frame read."""
+    index = {p: i for i, p in enumerate(expand_paths(paths), 1)}
+    bar = ProgressBar(len(index), f"[profiles] {label}") if enabled else None
 
-    def tick(self, fr: Frame) -> None:
-        self.n += 1
-        self.np += len(fr)
-        if self.enabled and self.n % 20 == 0:
-            self.report()
+    def tick(fr: Frame) -> None:
+        k = index.get(fr.source, 0)
+        if bar is not None and k > bar.n:
+            bar.to(k)
 
-    def report(self) -> None:
-        if self.enabled:
-            el = time.time() - self.t0
-            print(f"[profiles] {self.label}: {self.n} frames, {self.np:.3g} particle-frames, "
-                  f"{self.np / max(el, 1e-9):.3g} particle-frames/s", file=sys.stderr)
+    return bar, tick
 
 
 def _frame_series(fr: Frame, cfg: ProfileConfig, planes: np.ndarray, half: float,
@@ -226,7 +223,7 @@ def compute_profiles(paths: str | Sequence[str], cfg: ProfileConfig) -> ProfileR
 
     # pass 1: time series (and, with a given start time, the averages as well)
     rows = []
-    prog = _Progress("pass 1 (series)", cfg.progress)
+    bar, tick = _file_progress(paths, "pass 1 (series)", cfg.progress)
     one_pass = cfg.t_start is not None and cfg.tau is None
     acc = make_accumulators() if one_pass else []
     for fr in itertools.chain(head, frames):
@@ -234,8 +231,9 @@ def compute_profiles(paths: str | Sequence[str], cfg: ProfileConfig) -> ProfileR
         if one_pass and fr.time >= cfg.t_start - 1e-12 * abs(cfg.t_start):  # type: ignore
             for a in acc:
                 a.add(fr)
-        prog.tick(fr)
-    prog.report()
+        tick(fr)
+    if bar is not None:
+        bar.close()
     arr = np.array(rows, float)
     t = arr[:, 0]
     series = {"count": arr[:, 1]}
@@ -262,13 +260,15 @@ def compute_profiles(paths: str | Sequence[str], cfg: ProfileConfig) -> ProfileR
     if not one_pass:
         acc = make_accumulators()
         step0 = int(np.floor(t0 / cfg.dt + 1e-6))
-        prog = _Progress("pass 2 (averages)", cfg.progress)
+        bar, tick = _file_progress(paths, "pass 2 (averages)", cfg.progress)
         for fr in _flowing(iter_frames(paths, cfg.dt, select=lambda ts: ts >= step0),
                            cfg.types):
             for a in acc:
                 a.add(fr)
-            prog.tick(fr)
-        prog.report()
+            tick(fr)
+        if bar is not None:
+            bar.to(bar.total)
+            bar.close()
     bins = acc[0].result()
     prof = cross_section(bins, cfg.g, cfg.angle, cfg.occupancy, cfg.depth_method, bed=bed)
     coord = "xyz"[s]

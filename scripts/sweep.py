@@ -45,7 +45,7 @@ import signal
 import subprocess
 import sys
 import time
-from concurrent.futures import ThreadPoolExecutor
+from concurrent.futures import ThreadPoolExecutor, as_completed
 from dataclasses import asdict, dataclass, field
 from pathlib import Path
 from typing import Sequence
@@ -53,6 +53,7 @@ from typing import Sequence
 import numpy as np
 
 from .bridging import Opening, detect_jam, plot_arch
+from .progressbar import ProgressBar
 from .tables import write_json, write_table
 
 PROJECT = Path(__file__).resolve().parents[1]
@@ -495,9 +496,12 @@ def run_sweep(specs: Sequence[RunSpec], out: Path, case: Path = DEFAULT_CASE, jo
               window: float = 0.3, min_upstream: int = 2) -> list[RunResult]:
     """Run every spec, ``jobs`` at a time (each run is one serial process), and summarise."""
     env = _env()
-    with ThreadPoolExecutor(max_workers=max(1, jobs)) as pool:
-        results = list(pool.map(lambda s: execute(s, case, out, env, window, min_upstream),
-                                specs))
+    with ThreadPoolExecutor(max_workers=max(1, jobs)) as pool, \
+            ProgressBar(len(specs), "sweep runs") as bar:
+        futures = [pool.submit(execute, s, case, out, env, window, min_upstream) for s in specs]
+        for f in as_completed(futures):
+            bar.update()
+        results = [f.result() for f in futures]
     summarise(results, out)
     return results
 

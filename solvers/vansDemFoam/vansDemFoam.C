@@ -21,6 +21,7 @@ Description
 #include "fixedFluxPressureFvPatchScalarField.H"
 #include "particleCloud.H"
 #include "clockTime.H"
+#include "progressMeter.H"
 
 int main(int argc, char *argv[])
 {
@@ -43,6 +44,7 @@ int main(int argc, char *argv[])
     const scalar tStart = runTime.startTime().value();
     const scalar tEnd = runTime.endTime().value();
     clockTime wallClock;
+    progressMeter progress(tStart, tEnd);
 
     // C_a of an addedMass model (its lower bound for Zuber), for the
     // particle response time of couplingChecks.H
@@ -99,7 +101,8 @@ int main(int argc, char *argv[])
             cloud.checkpoint();
         }
 
-        // Progress: simulated time, share done, estimated time left
+        // Progress (read by scripts.progress for the terminal): simulated
+        // time, share done, particles, wall time and time left, h:mm:ss
         const scalar done = (runTime.value() - tStart)/max(tEnd - tStart, VSMALL);
         const scalar elapsed = wallClock.elapsedTime();
         if (elapsed - lastProgress < 5 && !runTime.writeTime() && runTime.run())
@@ -107,10 +110,11 @@ int main(int argc, char *argv[])
             continue;
         }
         lastProgress = elapsed;
+        const scalar left = progress.secondsLeft(elapsed, runTime.value());
         Info<< "Progress: t = " << runTime.value() << " s, "
-            << label(100*done) << " % done, particles " << cloud.engine().nGlobal()
-            << ", elapsed " << elapsed
-            << " s, ETA " << (done > 0 ? max(elapsed*(1 - done)/done, scalar(0)) : 0) << " s"
+            << label(100*done + 1e-6) << " % done, particles " << cloud.engine().nGlobal()
+            << ", elapsed " << progressMeter::hms(elapsed)
+            << ", ETA " << progressMeter::hms(left)
             << nl << endl;
     }
 

@@ -266,3 +266,16 @@ def test_only_the_flowing_beads_count(tmp_path):
                    str(tmp_path / "walls"), "--quiet"]) == 0
     ts, _ = read_table(tmp_path / "walls" / "timeseries.csv")
     np.testing.assert_array_equal(ts["count"], len(walls))
+
+
+def test_progress_bar_over_the_dump_files(tmp_path, capsys):
+    """One dump file per frame, as the cases write them: each pass shows a bar with the
+    number of files as its total and ends at it (stderr, a line per pass when not a tty)."""
+    for fr in chute_frames():
+        write_dump(tmp_path / f"dump.{fr.timestep}.liggghts", [fr], precision=8)
+    assert P.main([str(tmp_path / "dump.*.liggghts"), "--dt", str(DT), "--out",
+                   str(tmp_path / "post")]) == 0
+    err = capsys.readouterr().err
+    for label in ("pass 1 (series)", "pass 2 (averages)"):
+        last = [ln for ln in err.splitlines() if ln.startswith(f"[profiles] {label} [")][-1]
+        assert f"{NFRAMES}/{NFRAMES} 100 %" in last and "ETA 0:00:00" in last, err
