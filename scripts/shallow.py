@@ -222,15 +222,16 @@ class Friction:
             1.0 + self.beta * np.asarray(h, float) / (self.A * self.d_p * x))
 
     def implicit(self, qs: np.ndarray, h: np.ndarray, dt: float, gn: float,
-                 iterations: int = 2) -> np.ndarray:
+                 iterations: int = 2, offset: np.ndarray | float = 0.0) -> np.ndarray:
         """|q| after the friction of a step, implicitly: the root x in [0, qs] of
         ``x + dt g_n h mu(h, x / (h sqrt(g_n h))) = qs``, or 0 where the static ``mu(h, 0)``
         holds the cell. mu grows with Fr and is concave in it, so the root is unique and
         Newton from the explicit guess ``qs - dt g_n h mu(qs)`` (left of it) converges
         monotonically (two iterations: round-off for steps of the CFL size). Evaluating mu at
         the end of the step matters: an explicit mu misses a steady uniform state by
-        O(dt g sin(phi) / u), which is not small."""
-        t1, d, beta, gamma = self.tan1, self.tan2 - self.tan1, self.beta, self.gamma
+        O(dt g sin(phi) / u), which is not small. ``offset`` is a friction coefficient added
+        to the law's (the side walls' ``mu_w h/b``), constant over the step."""
+        t1, d, beta, gamma = self.tan1 + offset, self.tan2 - self.tan1, self.beta, self.gamma
         k = (dt * gn) * h
         ihc = 1.0 / (h * np.sqrt(gn * h))
         a = (beta / (self.A * self.d_p)) * h
@@ -339,7 +340,7 @@ class Model:
                  inlet: str = "gate", outlet: str = "free",
                  inflow: tuple[float, float] | None = None, h_out: float | None = None,
                  g: float = G, cfl: float = 0.8, limiter: str = "mc",
-                 h_scale: float | None = None) -> None:
+                 h_scale: float | None = None, wall_mu: float = 0.0) -> None:
         if n < 4:
             raise ValueError(f"need at least 4 cells, got {n}")
         if inlet not in INLETS:
@@ -355,6 +356,8 @@ class Model:
             raise ValueError(f"outlet 'depth' needs h_out > 0, got {h_out!r}")
         if not 0 < cfl <= 1.0:
             raise ValueError(f"cfl must be in (0, 1], got {cfl!r}")
+        if not (math.isfinite(wall_mu) and wall_mu >= 0):
+            raise ValueError(f"wall_mu: must be >= 0, got {wall_mu!r}")
         self.channel, self.n, self.friction = channel, int(n), friction
         self.inlet, self.outlet, self.limiter = inlet, outlet, limiter
         self.inflow = (float(inflow[0]), float(inflow[1])) if inflow is not None else None
@@ -394,12 +397,21 @@ class Model:
         self._db_b = self.dbf / self.b                   # (db/dz) dz / b
         self._sbf_tdz = 0.25 * self.sbf * self.tanphi * self.dz
         self._inv_area = 1.0 / self.area_dz
+        # side walls: Coulomb friction mu_w on the hydrostatic lateral pressure (K = 1) of both
+        # walls, mu_w rho g_n h^2 per unit length, i.e. a basal coefficient mu_w h / b
+        self.wall_mu = float(wall_mu)
+        self._wall = self.wall_mu / self.b
         self._mu_static = None
         if friction.law == "coulomb" and friction.mu > 0:
             self._mu_static = lambda h: friction.mu
         elif friction.law == "pouliquen":
             self._mu_static = lambda h: np.minimum(friction.coefficient(h[:-1], 0.0),
                                                    friction.coefficient(h[1:], 0.0))
+        if self.wall_mu > 0:
+            basal = self._mu_static or (lambda h: 0.0)
+            wall = self._wall
+            self._mu_static = lambda h: basal(h) + np.minimum(wall[:-1] * h[:-1],
+                                                              wall[1:] * h[1:])
 
     # ------------------------------------------------------------------ state
     def set_state(self, h: np.ndarray | float, u: np.ndarray | float = 0.0) -> "Model":
@@ -579,9 +591,10 @@ class Model:
             hs = h - k * (u * dh + h * du + h * u * self._db_b)
             us = u - k * (u * du + gn * (dh - tdz))
             fr = self.friction
-            if fr.law != "none":                    # the predictor feels the friction too
-                mu = fr.mu if fr.law == "coulomb" else fr.coefficient(
-                    h, np.abs(u) / np.sqrt(gn * np.maximum(h, hd)))
+            if fr.law != "none" or self.wall_mu > 0:  # the predictor feels the friction too
+                mu = 0.0 if fr.law == "none" else fr.mu if fr.law == "coulomb" else \
+                    fr.coefficient(h, np.abs(u) / np.sqrt(gn * np.maximum(h, hd)))
+                mu = mu + self._wall * h
                 us = np.sign(us) * np.maximum(np.abs(us) - (0.5 * dt * gn) * mu, 0.0)
             hm, hp = hs - 0.5 * dh, hs + 0.5 * dh
             um, up = us - 0.5 * du, us + 0.5 * du
@@ -632,10 +645,13 @@ class Model:
             clipped = -float(np.sum(hn[neg] * self.area_dz[neg]))
             hn[neg] = 0.0
         fr = self.friction
-        if fr.law == "coulomb":
-            qn = np.sign(qn) * np.maximum(np.abs(qn) - (dt * gn * fr.mu) * hn, 0.0)
-        elif fr.law == "pouliquen":
-            qn = np.sign(qn) * fr.implicit(np.abs(qn), np.maximum(hn, hd), dt, gn)
+        wall = self._wall * hn if self.wall_mu > 0 else 0.0
+        if fr.law == "pouliquen":
+            qn = np.sign(qn) * fr.implicit(np.abs(qn), np.maximum(hn, hd), dt, gn,
+                                           offset=wall)
+        elif fr.law == "coulomb" or self.wall_mu > 0:
+            mu = (fr.mu if fr.law == "coulomb" else 0.0) + wall
+            qn = np.sign(qn) * np.maximum(np.abs(qn) - (dt * gn) * mu * hn, 0.0)
         if hn.min() <= hd:
             qn[hn <= hd] = 0.0
         return hn, qn, float(bfh[0]), float(bfh[-1]), clipped, dt
@@ -1016,6 +1032,9 @@ def build_parser() -> argparse.ArgumentParser:
                    help="law(s) to run (default: all)")
     r.add_argument("--constants", help=f"constants dictionary (default: {CONSTANTS})")
     r.add_argument("--mu", type=float, help="Coulomb mu (default: tan(phi), the natural slope)")
+    r.add_argument("--wall-mu", type=float, default=0.0,
+                   help="side-wall friction coefficient mu_w: a basal term mu_w h/b, the walls "
+                        "carrying the hydrostatic pressure (default: 0, frictionless walls)")
     for k, h in (("delta1", "deg"), ("delta2", "deg"), ("A", "h_stop length / d_p"),
                  ("d-p", "particle diameter [m]"), ("beta", ""), ("gamma", "")):
         r.add_argument(f"--{k}", type=float, help=f"Pouliquen {k} {h}")
@@ -1055,9 +1074,9 @@ def main(argv: Sequence[str] | None = None) -> int:
                                          delta2=a.delta2, A=a.A, d_p=a.d_p, beta=a.beta,
                                          gamma=a.gamma)
             res = solve(ch, inflow, fr, a.cells, a.initial, a.tol, a.t_max, a.g, a.limiter,
-                        alpha_bulk, lid)
+                        alpha_bulk, lid, wall_mu=a.wall_mu)
             results.append((res, law))
-            print(f"{law:>10s} ({fr.describe()}): {res.regime}"
+            print(f"{law:>10s} ({fr.describe()}, walls mu_w={a.wall_mu:g}): {res.regime}"
                   + (f", jump at z = {res.jump_z:.4f} m (x/L = {res.jump_x_over_L:.3f})"
                      if res.jump_z is not None else "")
                   + f"; {'steady' if res.steady.converged else 'NOT steady'} at t = "
@@ -1073,7 +1092,7 @@ def main(argv: Sequence[str] | None = None) -> int:
             "contraction_start": ch.z_start, "length": ch.length, "h_gate": a.h_in,
             "u_in": a.u_in, "alpha_in": a.alpha_in, "alpha_bulk": alpha_bulk,
             "model_h_in": inflow[0], "model_q_in": inflow[1], "cells": a.cells,
-            "initial": a.initial, "lid": lid, "constants": str(a.constants or CONSTANTS),
+            "initial": a.initial, "lid": lid, "wall_mu": a.wall_mu, "constants": str(a.constants or CONSTANTS),
             "constants_status": str(const.get("status", ""))}
     for p in write_outputs(Path(a.out), results, ch, meta, phi, plot=not a.no_plot):
         print(p)

@@ -343,6 +343,33 @@ def test_pouliquen_normal_depth():
     np.testing.assert_allclose(res.profile["depth"][mid], h_n, rtol=1e-4)
 
 
+@pytest.mark.parametrize("wall_mu", [0.1, 0.2])
+def test_side_wall_friction_normal_depth(wall_mu):
+    """Pouliquen's law plus side walls: the uniform depth solves
+    mu(h, Fr) + mu_w h/b = tan(phi) at the flux q (root found here by bisection), to 1e-4."""
+    law = Friction("pouliquen")
+    phi, b, q = 25.0, 0.2, 2.0e-3
+    gn = 9.81 * math.cos(math.radians(phi))
+
+    def excess(h):
+        return (float(law.coefficient(h, q / h / math.sqrt(gn * h))) + wall_mu * h / b
+                - math.tan(math.radians(phi)))
+    lo, hi = 1e-4, 0.02          # thin and fast: mu near tan d2; deep and slow: below tan(phi)
+    assert excess(lo) > 0 > excess(hi)
+    for _ in range(100):
+        mid = 0.5 * (lo + hi)
+        lo, hi = (mid, hi) if excess(mid) > 0 else (lo, mid)
+    h_n = 0.5 * (lo + hi)
+    res = solve(Channel(2.0, b, 1.0, 0.0, 2.0, phi), (1.05 * h_n, q), law, 200, "inflow",
+                wall_mu=wall_mu)
+    assert res.steady.converged
+    # subcritical: the free overfall's drawdown reaches upstream from the outlet
+    mid = (res.profile["z"] > 0.1) & (res.profile["z"] < 1.0)
+    np.testing.assert_allclose(res.profile["depth"][mid], h_n, rtol=1e-4)
+    without = solve(Channel(2.0, b, 1.0, 0.0, 2.0, phi), (1.05 * h_n, q), law, 200, "inflow")
+    assert np.all(without.profile["depth"][mid] < 0.99 * h_n)   # the walls hold it back
+
+
 def test_coulomb_friction_arrests_a_released_mass():
     """mu = 0.45 > tan(19 deg): the avalanche stops for good, q exactly zero, mass kept."""
     ch = Channel(1.0, 0.1, 0.5, 0.3, 0.4, 19.0)
@@ -410,6 +437,7 @@ BAD = [
     (["--alpha-in", "0"], "solid fractions"),
     (["--preset", "nope"], "unknown preset"),
     (["--friction", "pouliquen", "--delta1", "40"], "delta1 < delta2"),
+    (["--wall-mu", "-0.1"], "wall_mu"),
 ]
 
 
