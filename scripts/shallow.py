@@ -987,7 +987,8 @@ def write_outputs(out: Path, results: Sequence[tuple[Result, str]], channel: Cha
         p = out / f"profile_{lab}.csv"
         write_table(p, res.profile, m)
         r = out / f"reference_{lab}.csv"
-        write_reference(r, reference_series(res, channel, f"shallow model ({lab})", phi))
+        walls = f", walls mu_w {meta['wall_mu']:g}" if meta.get("wall_mu") else ""
+        write_reference(r, reference_series(res, channel, f"shallow model ({lab}{walls})", phi))
         paths += [p, r]
     if plot:
         fig = profile_figure(results, channel, meta.get("title", ""), meta.get("lid"))
