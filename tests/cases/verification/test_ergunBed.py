@@ -7,19 +7,18 @@ divided models) and for particles larger than the cells (bigParticle), serial
 and on 2 ranks."""
 from __future__ import annotations
 
-import math
-
 import numpy as np
 import pytest
 from foamlib import FoamFieldFile
 
 from foamcase import copy_case, log_numbers, run, set_entry, set_macros
+from scripts.ergun import ergun_gradient, lattice_void_fraction
 
 D, RHO, NU = 1e-3, 10.0, 1.5e-4
 N_LAYERS, N_LAT = 16, 8                 # lattice: 16 layers of 8 x 8 spheres
 S = 0.98445e-3                          # lattice spacing: eps = 1 - pi d^3/(6 s^3)
 L, W = N_LAYERS * S, N_LAT * S
-EPS = 1 - math.pi * D**3 / (6 * S**3)
+EPS = lattice_void_fraction(D, S)
 TOL = 0.02
 
 # superficial velocity, void-fraction model, cells across, cells along, ranks
@@ -33,12 +32,6 @@ TABLE = [
     (0.01, "centre", 4, 8, 2),
     (0.01, "bigParticle", 16, 32, 2),
 ]
-
-
-def ergun(U: float) -> float:
-    mu = RHO * NU
-    return (150 * mu * (1 - EPS)**2 * U / (EPS**3 * D**2)
-            + 1.75 * RHO * (1 - EPS) * U**2 / (EPS**3 * D))
 
 
 @pytest.mark.parametrize("row", TABLE, ids=[f"U{r[0]}-{r[1]}-np{r[4]}" for r in TABLE])
@@ -64,7 +57,7 @@ def test_ergun_pressure_drop(tmp_path, row):
     pz = p.reshape(nz, nx * nx).mean(axis=1)
     z = (np.arange(nz) + 0.5) * L / nz
     dp_sim = -np.polyfit(z, pz, 1)[0] * RHO * L
-    dp_ref = ergun(U) * L
+    dp_ref = ergun_gradient(U, EPS, D, RHO, NU) * L
     print(f"U={U} {model} np{ranks}: dP sim {dp_sim:.4f} Pa, Ergun {dp_ref:.4f} Pa, "
           f"error {(dp_sim - dp_ref) / dp_ref:.2e}")
     assert dp_sim == pytest.approx(dp_ref, rel=TOL)

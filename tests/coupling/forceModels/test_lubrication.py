@@ -5,12 +5,11 @@ the Stokes lubrication solution predicts,
 to 5 % of v0 along the whole approach, and never touch."""
 from __future__ import annotations
 
-import math
-
 import numpy as np
 import pytest
 
 from foamcase import copy_case, log_numbers, run, set_entry
+from scripts.lubrication import approach_speed
 
 D, RHO_P, RHO_F, NU = 1e-3, 2500.0, 1000.0, 1e-5
 
@@ -20,13 +19,6 @@ TABLE = [
     (3.0, 0.05, 1e-4, 0.5),
     (1.0, 0.02, 2e-4, 1.0),
 ]
-
-
-def analytic(h, v0, h0, hc, nu):
-    r_star = D / 4
-    m = RHO_P * math.pi / 6 * D**3
-    k = 12 * math.pi * RHO_F * nu * r_star**2 / m
-    return v0 - k * (np.log(h0 / h) - (h0 - h) / hc)
 
 
 @pytest.mark.parametrize("row", TABLE, ids=[f"nu{r[0]}-v{r[1]}-h{r[2]}-c{r[3]}" for r in TABLE])
@@ -42,7 +34,7 @@ def test_head_on_approach(tmp_path, row):
     run(["./Allrun"], cwd=case)
     t, h, v = np.loadtxt(case / "dem/out/pair.txt", unpack=True)
     hc = cutoff * D / 4
-    v_ref = analytic(h, v0, h0, hc, nu)
+    v_ref = approach_speed(h, v0, h0, hc, D, RHO_P, RHO_F, nu)
     moving = v_ref > 0.05 * v0        # until the pair has (nearly) stopped
     err = np.max(np.abs(v[moving] - v_ref[moving])) / v0
     print(f"nu {nu:g} v0 {v0} h0 {h0} hc {hc:.3g}: min gap {h.min():.3e} m, "
