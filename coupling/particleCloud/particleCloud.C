@@ -14,6 +14,7 @@ Foam::particleCloud::particleCloud
     engine_(control, mesh),
     locate_(locateModel::New(control, mesh)),
     voidFraction_(voidFractionModel::New(control, mesh, locate_())),
+    smoothing_(smoothingModel::New(control, mesh)),
     forces_(),
     exchange_(locate_->localBox()),
     cache_(),
@@ -31,6 +32,7 @@ Foam::particleCloud::particleCloud
     nMisfits_(0),
     nRebuilt_(0),
     timers_(),
+    smoothingTime_(0),
     demSteps_(0)
 {
     uniformDimensionedVectorField g
@@ -230,6 +232,22 @@ void Foam::particleCloud::computeVoidFraction(volScalarField& eps)
         }
     }
 
+    // The smoothing length counts in the largest particle diameter held
+    if (smoothing_->active())
+    {
+        clockTime clock;
+        scalar dMax = 0;
+        forAll(held_.d, i)
+        {
+            dMax = max(dMax, held_.d[i]);
+        }
+        smoothing_->setDiameter(returnReduce(dMax, maxOp<scalar>()));
+        solid /= V;
+        smoothing_->smooth(solid);
+        solid *= V;
+        smoothingTime_ += clock.elapsedTime();
+    }
+
     scalarField& e = eps.primitiveFieldRef();
     scalar sumSolid = 0;
     scalar clipped = 0;
@@ -280,6 +298,37 @@ void Foam::particleCloud::computeForces
         (needs_ & sampleDivTau) ? &derivatives_.divTau() : nullptr;
     const vectorField* DUDt =
         (needs_ & sampleDUDt) ? &derivatives_.DUDt() : nullptr;
+    const vectorField* Uc = &U.primitiveField();
+
+    // With smoothing and a solved fluid, the particles sample the smoothed
+    // fluid fields and their deposits are smoothed: the operator is
+    // self-adjoint (volume-weighted), so the momentum the particles gain is
+    // still what the fluid loses. A prescribed fluid is sampled as given
+    // (it is not disturbed by the particles), and nothing reads its deposits
+    const bool smoothExchange =
+        smoothing_->active() && control_.solveFluid();
+    clockTime smoothClock;
+    vectorField smoothU, smoothGradP, smoothDivTau, smoothDUDt;
+    if (smoothExchange)
+    {
+        const auto smoothed = [this]
+        (
+            const vectorField*& f, vectorField& copy
+        )
+        {
+            if (f)
+            {
+                copy = *f;
+                smoothing_->smooth(copy);
+                f = &copy;
+            }
+        };
+        smoothed(Uc, smoothU);
+        smoothed(gradP, smoothGradP);
+        smoothed(divTau, smoothDivTau);
+        smoothed(DUDt, smoothDUDt);
+        smoothingTime_ += smoothClock.elapsedTime();
+    }
     scalarField& K = Ksl.primitiveFieldRef();
     vectorField& KU = KslUs.primitiveFieldRef();
     vectorField& fE = fExplicit.primitiveFieldRef();
@@ -310,7 +359,7 @@ void Foam::particleCloud::computeForces
         {
             const label c = kernel_.cell(k);
             const scalar w = kernel_.weight(k);
-            s.Uf += w*U[c];
+            s.Uf += w*(*Uc)[c];
             s.eps += w*eps[c];
             if (gradP) s.gradP += w*(*gradP)[c];
             if (divTau) s.divTau += w*(*divTau)[c];
@@ -340,6 +389,14 @@ void Foam::particleCloud::computeForces
             KU[c] += w*f.beta*s.v;
             fE[c] += w*f.fluidReaction;
         }
+    }
+    if (smoothExchange)
+    {
+        smoothClock.timeIncrement();
+        smoothing_->smooth(K);
+        smoothing_->smooth(KU);
+        smoothing_->smooth(fE);
+        smoothingTime_ += smoothClock.timeIncrement();
     }
     timers_.add(stageTimers::forces, clock.timeIncrement());
 
@@ -515,6 +572,12 @@ void Foam::particleCloud::summary(const scalar wallTime) const
         const stageTimers::stage st = static_cast<stageTimers::stage>(s);
         Info<< "    " << stageTimers::name(st) << ": " << timers_.total(st)
             << " s (" << 100*timers_.total(st)/max(wallTime, VSMALL) << " %)" << nl;
+    }
+    if (smoothing_->active())
+    {
+        Info<< "    smoothing (part of void fraction and forces): "
+            << smoothingTime_ << " s ("
+            << 100*smoothingTime_/max(wallTime, VSMALL) << " %)" << nl;
     }
     Info<< "    coupling (locate, exchange, void fraction, forces, pairs, checks): "
         << timers_.couplingTotal() << " s ("

@@ -5,10 +5,12 @@
     one coupling interval:
       gather   owned atoms from LIGGGHTS, locate them (locateModel), route
                misfits to the rank owning their cell (particleExchange),
-               build each particle's kernel (voidFractionModel) -> eps
+               build each particle's kernel (voidFractionModel) -> eps,
+               spread over a physical length (smoothingModel; none by default)
       forces   sample the fluid at each particle with its kernel, sum the
                force models, deposit the implicit drag coefficient Ksl,
-               Ksl*Us and the explicit reactions on the cells
+               Ksl*Us and the explicit reactions on the cells (samples and
+               deposits through the same smoothing when the fluid is solved)
       give     forces back to LIGGGHTS's couple/cfd/force array
       run      advance the DEM by one coupling interval
     The modes of couplingControl decide which of these run.
@@ -22,6 +24,7 @@
 #include "liggghtsEngine.H"
 #include "locateModel.H"
 #include "voidFractionModel.H"
+#include "smoothingModel.H"
 #include "forceModel.H"
 #include "fluidDerivatives.H"
 #include "particleKernel.H"
@@ -42,6 +45,9 @@ class particleCloud
     liggghtsEngine engine_;
     autoPtr<locateModel> locate_;
     autoPtr<voidFractionModel> voidFraction_;
+
+    //- Spreads deposits and samples over a physical length (none: off)
+    autoPtr<smoothingModel> smoothing_;
     PtrList<forceModel> forces_;
     particleExchange exchange_;
 
@@ -84,6 +90,7 @@ class particleCloud
     label nMisfits_;
     label nRebuilt_;             //!< kernels built (not reused) this step
     stageTimers timers_;
+    scalar smoothingTime_;       //!< part of the void fraction and forces stages
     label demSteps_;
 
     void gather(volScalarField& eps);
