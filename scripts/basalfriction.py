@@ -273,6 +273,9 @@ def main(argv: Sequence[str] | None = None) -> int:
           f"{p['tan_delta2']:.4f} +- {err['tan_delta2']:.4f}, c = {p['c']:.4g} "
           f"(log c +- {err['log_c']:.3f}); rms residual {result['rms_residual']:.4f} over "
           f"{len(table)} samples")
+    if p["at_grid_edge"]:
+        print("basalfriction: warning: c at the edge of its grid: the depths sampled do not fix "
+              "the law's depth scale (run more than one depth)", file=sys.stderr)
     for f in ("samples.csv", "fit.json", "shallowProperties", "friction.png"):
         print(a.out / f)
     return 0
