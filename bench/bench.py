@@ -27,7 +27,8 @@ sys.path.insert(0, str(ROOT))
 sys.path.insert(0, str(ROOT / "tests"))
 sys.path.insert(0, str(ROOT / "tests/cases/verification"))
 
-from foamcase import copy_case, project_env, set_entry, set_macros  # noqa: E402
+from foamcase import copy_case, project_env  # noqa: E402
+from scripts.caselayer import set_entries, set_entry  # noqa: E402
 from scripts.settling import schiller_naumann_ode, settling_errors  # noqa: E402
 from scripts.fluidbed import evaluate as fluidbed_evaluate  # noqa: E402
 import test_ergunBed as ergun_ref  # noqa: E402  (the Ergun reference and lattice of the test)
@@ -91,16 +92,16 @@ def settling_run(work: Path, tag: str, dt, spc, n, model, drag, ranks) -> dict:
     s = SETTLE
     case = copy_case("verification/settlingSphere", work / tag)
     cp = "constant/couplingProperties"
-    set_entry(case, cp, "dem/timeStep", dt)
-    set_entry(case, cp, "dem/stepsPerCoupling", spc)
-    set_entry(case, cp, "dem/variables/printEvery", max(1, round(5e-4 / dt)))
-    set_entry(case, cp, "voidFractionModel", model)
-    set_entry(case, cp, "forceModels/drag/type", drag)
+    set_entry(case / cp, "dem/timeStep", dt)
+    set_entry(case / cp, "dem/stepsPerCoupling", spc)
+    set_entry(case / cp, "dem/variables/printEvery", max(1, round(5e-4 / dt)))
+    set_entry(case / cp, "voidFractionModel", model)
+    set_entry(case / cp, "forceModels/drag/type", drag)
     bm = case / "system/blockMeshDict"
     bm.write_text(re.sub(r"\(2 2 8\)", f"({n} {n} {4 * n})", bm.read_text()))
-    set_entry(case, "system/controlDict", "endTime", s["t_end"])
-    set_entry(case, "system/controlDict", "deltaT", dt * spc)
-    set_entry(case, "system/controlDict", "writeInterval", s["t_end"])
+    set_entry(case / "system/controlDict", "endTime", s["t_end"])
+    set_entry(case / "system/controlDict", "deltaT", dt * spc)
+    set_entry(case / "system/controlDict", "writeInterval", s["t_end"])
     res = run_solver(case, ranks)
     data = np.loadtxt(case / "dem/out/particle.txt")
     term, hist = settling_errors(data[:, 0], -data[:, 1], settle_ref())
@@ -176,13 +177,13 @@ def ergun_run(work: Path, tag: str, nx, model, drag, ranks, U) -> dict:
     e = ergun_ref
     case = copy_case("verification/ergunBed", work / tag)
     nz = 2 * nx
-    set_macros(case, "system/blockMeshDict", {"L": e.L, "W": e.W, "nx": nx, "nz": nz})
-    set_entry(case, "constant/couplingProperties", "voidFractionModel", model)
-    set_entry(case, "constant/couplingProperties", "forceModels/drag/type", drag)
-    set_entry(case, "constant/transportProperties", "rho", e.RHO)
-    set_entry(case, "constant/transportProperties", "nu", e.NU)
-    set_entry(case, "0/U", "boundaryField/inlet/value", f"uniform (0 0 {U / e.EPS!r})")
-    set_entry(case, "system/controlDict", "writePrecision", 15)
+    set_entries(case / "system/blockMeshDict", {"L": e.L, "W": e.W, "nx": nx, "nz": nz})
+    set_entry(case / "constant/couplingProperties", "voidFractionModel", model)
+    set_entry(case / "constant/couplingProperties", "forceModels/drag/type", drag)
+    set_entry(case / "constant/transportProperties", "rho", e.RHO)
+    set_entry(case / "constant/transportProperties", "nu", e.NU)
+    set_entry(case / "0/U", "boundaryField/inlet/value", f"uniform (0 0 {U / e.EPS!r})")
+    set_entry(case / "system/controlDict", "writePrecision", 15)
     res = run_solver(case, ranks)
     if ranks > 1:
         timed(["reconstructPar", "-latestTime"], case, "log.reconstructPar")
@@ -228,17 +229,17 @@ def fluidbed_case(work: Path, tag: str, dt, spc, nx, model, drag, t_end, W=0.01,
     case = copy_case("verification/fluidizedBed", work / tag)
     cp = "constant/couplingProperties"
     nz = round(nx * L / W)
-    set_macros(case, "system/blockMeshDict", {"W": W, "L": L, "nx": nx, "nz": nz})
-    set_entry(case, cp, "dem/timeStep", dt)
-    set_entry(case, cp, "dem/stepsPerCoupling", spc)
-    set_entry(case, cp, "dem/variables/bedEvery", max(1, round(1e-3 / dt)))
+    set_entries(case / "system/blockMeshDict", {"W": W, "L": L, "nx": nx, "nz": nz})
+    set_entry(case / cp, "dem/timeStep", dt)
+    set_entry(case / cp, "dem/stepsPerCoupling", spc)
+    set_entry(case / cp, "dem/variables/bedEvery", max(1, round(1e-3 / dt)))
     if zhi is not None:
-        set_entry(case, cp, "dem/variables/zhi", zhi)
-    set_entry(case, cp, "voidFractionModel", model)
-    set_entry(case, cp, "forceModels/drag", f"{{ type {drag}; }}")
-    set_entry(case, "system/controlDict", "deltaT", dt * spc)
-    set_entry(case, "system/controlDict", "endTime", t_end)
-    set_entry(case, "system/controlDict", "writeInterval", t_end)
+        set_entry(case / cp, "dem/variables/zhi", zhi)
+    set_entry(case / cp, "voidFractionModel", model)
+    set_entry(case / cp, "forceModels/drag", f"{{ type {drag}; }}")
+    set_entry(case / "system/controlDict", "deltaT", dt * spc)
+    set_entry(case / "system/controlDict", "endTime", t_end)
+    set_entry(case / "system/controlDict", "writeInterval", t_end)
     return case
 
 
@@ -432,17 +433,17 @@ boundary ( walls {{ type wall; faces ( (0 3 2 1) (4 5 6 7) (0 4 7 3) (2 6 5 1) (
         "boundaryField { walls { type zeroGradient; } }\n")
     cp = "constant/couplingProperties"
     v = bed_variables(nlat, layers, cell_d, spc)
-    set_entry(case, cp, "dem/variables", "{ " + " ".join(
+    set_entry(case / cp, "dem/variables", "{ " + " ".join(
         f"{k} {v[k]};" for k in ("dp", "rhop", "nParticles", "dumpEvery", "s", "nLayers")) + " }")
-    set_entry(case, cp, "dem/timeStep", BED_DT)
-    set_entry(case, "constant/transportProperties", "rho", BED_RHO_F)
-    set_entry(case, "constant/transportProperties", "nu", BED_NU_F)
-    set_entry(case, cp, "dem/stepsPerCoupling", spc)
-    set_entry(case, cp, "voidFractionModel", model)
-    set_entry(case, "system/controlDict", "deltaT", BED_DT * spc)
-    set_entry(case, "system/controlDict", "endTime", BED_DT * spc * ncoupl)
-    set_entry(case, "system/controlDict", "writeInterval", 100000)
-    set_entry(case, "system/decomposeParDict", "coeffs/n", "(2 1 1)")
+    set_entry(case / cp, "dem/timeStep", BED_DT)
+    set_entry(case / "constant/transportProperties", "rho", BED_RHO_F)
+    set_entry(case / "constant/transportProperties", "nu", BED_NU_F)
+    set_entry(case / cp, "dem/stepsPerCoupling", spc)
+    set_entry(case / cp, "voidFractionModel", model)
+    set_entry(case / "system/controlDict", "deltaT", BED_DT * spc)
+    set_entry(case / "system/controlDict", "endTime", BED_DT * spc * ncoupl)
+    set_entry(case / "system/controlDict", "writeInterval", 100000)
+    set_entry(case / "system/decomposeParDict", "coeffs/n", "(2 1 1)")
     return case
 
 

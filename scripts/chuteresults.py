@@ -28,7 +28,7 @@ from typing import Sequence
 
 import numpy as np
 
-from .chutecase import read_dict
+from .caselayer import read
 from .compare import read_reference
 from .tables import read_table
 
@@ -49,7 +49,7 @@ def paper_froude(case: Path) -> dict[float, float]:
     scene of the same mode, chuteDry or chuteSlurry; empty when absent)."""
     f = case / "reference/paper.csv"
     if not f.is_file() and (case / "constant/couplingProperties").is_file():
-        dry = str(read_dict(case / "constant/couplingProperties").get("mode")) == "dry"
+        dry = str(read(case / "constant/couplingProperties").get("mode")) == "dry"
         f = PROJECT / "cases" / ("chuteDry" if dry else "chuteSlurry") / "reference/paper.csv"
     if not f.is_file():
         return {}

@@ -54,14 +54,15 @@ class Summary:
 
 
 def case_time_step(case: Path) -> float:
-    """The DEM time step ``dem/timeStep`` of ``<case>/constant/couplingProperties``."""
-    from foamlib import FoamFile
+    """The DEM time step ``dem/timeStep`` of ``<case>/constant/couplingProperties`` (with
+    its generated layer, as the solver reads it)."""
+    from .caselayer import get
 
     path = case / "constant/couplingProperties"
     if not path.is_file():
         raise FileNotFoundError(f"{path} not found: give the DEM time step with --dt")
     try:
-        return float(FoamFile(path)["dem"]["timeStep"])
+        return float(get(path, "dem/timeStep"))
     except (KeyError, TypeError, ValueError) as exc:
         raise ValueError(f"{path}: no number dem/timeStep ({exc}); give --dt") from None
 

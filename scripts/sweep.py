@@ -2,7 +2,7 @@
 
 Each run is a copy of the case (``cases/bridging``) with its treatment preset applied
 (``Allrun <treatment> <2d|3d> --presets-only``), the opening ratio, the LIGGGHTS seeds and the
-time limit set with foamDictionary, then ``./Allrun``. While it runs, its flow record
+time limit set in its generated layer (``scripts.caselayer``), then ``./Allrun``. While it runs, its flow record
 (``dem/out/flow.txt``: particles inserted, upstream, crossed at the opening plane, removed) is
 watched and the run is stopped early once it is decided:
 
@@ -53,6 +53,7 @@ from typing import Sequence
 import numpy as np
 
 from .bridging import Opening, detect_jam, plot_arch
+from .caselayer import SUFFIX, set_entry
 from .progressbar import ProgressBar
 from .tables import write_json, write_table
 
@@ -167,6 +168,7 @@ def _outputs(folder: str, names: list[str]) -> set[str]:
     top = {"processor", "postProcessing", "post"}
     here = Path(folder).name
     return {n for n in names if n.startswith("log.") or _is_time(n) or n in top
+            or n.endswith(SUFFIX)
             or n.startswith("processor") or (n == "polyMesh" and here == "constant")
             or (n in ("out", "mesh") and here == "dem")}
 
@@ -190,7 +192,7 @@ def prepare(spec: RunSpec, case: Path, root: Path, env: dict[str, str]) -> Path:
             ("system/controlDict", "endTime", f"{spec.end_time:g}"),
             ("system/controlDict", "writeInterval", f"{spec.end_time:g}")] + list(spec.settings)
     for f, e, v in sets:
-        sub(["foamDictionary", f, "-entry", e, "-set", str(v)])
+        set_entry(dest / f, e, v)
     return dest
 
 
@@ -520,7 +522,7 @@ def main(argv: Sequence[str] | None = None) -> int:
     p.add_argument("--min-upstream", type=int, default=2)
     p.add_argument("--jobs", type=int, default=2, help="runs at a time")
     p.add_argument("--set", action="append", metavar="FILE:ENTRY=VALUE",
-                   help="extra foamDictionary setting of every run (repeatable)")
+                   help="extra dictionary setting of every run (repeatable)")
     p.add_argument("--out", type=Path, default=DEFAULT_CASE / "post" / "sweep")
     p.add_argument("--slurm", type=int, metavar="INDEX", help="run only spec INDEX of the list")
     p.add_argument("--count", action="store_true", help="print the number of runs and exit")

@@ -1,6 +1,6 @@
 """Helpers the tests use to run the real tools: the project environment,
-copies of case folders, OpenFOAM's foamDictionary for edits, and the numbers
-libcoupling prints in its log."""
+copies of case folders, dictionary edits (scripts.caselayer, the project's one
+way), and the numbers libcoupling prints in its log."""
 from __future__ import annotations
 
 import os
@@ -9,6 +9,8 @@ import shutil
 import signal
 import subprocess
 from pathlib import Path
+
+from scripts import caselayer
 
 PROJECT = Path(__file__).resolve().parents[1]
 CASES = PROJECT / "cases"
@@ -95,8 +97,17 @@ def copy_case(name: str, dest: Path) -> Path:
 
 
 def set_entry(case: Path, file: str, entry: str, value: object) -> None:
-    """Set one dictionary entry with OpenFOAM's own foamDictionary."""
-    run(["foamDictionary", "-entry", entry, "-set", str(value), file], cwd=case)
+    """Set entry a/b/c of case/file (value: Python or OpenFOAM text), top-level $macros
+    of a blockMeshDict included (the entries that use them keep the reference)."""
+    caselayer.set_entry(case / file, entry, value)
+
+
+def set_entries(case: Path, file: str, values: dict[str, object]) -> None:
+    caselayer.set_entries(case / file, values)
+
+
+def remove_entry(case: Path, file: str, entry: str) -> None:
+    caselayer.remove_entry(case / file, entry)
 
 
 def log_numbers(text: str, key: str) -> list[float]:
@@ -107,17 +118,3 @@ def log_numbers(text: str, key: str) -> list[float]:
 
 def n_cpus() -> int:
     return os.cpu_count() or 1
-
-
-def set_macros(case: Path, file: str, values: dict[str, object]) -> None:
-    """Set top-level `name value;` entries that other entries use as $name.
-
-    foamDictionary writes a file back with its macros expanded, which would
-    freeze them; these entries are rewritten in place instead."""
-    path = case / file
-    text = path.read_text()
-    for name, value in values.items():
-        text, n = re.subn(rf"(?m)^{re.escape(name)}\s+[^;]*;", f"{name} {value};", text)
-        if n != 1:
-            raise KeyError(f"{path}: no single top-level entry '{name}'")
-    path.write_text(text)

@@ -8,7 +8,7 @@ import shutil
 
 import pytest
 
-from foamcase import copy_case, run, set_entry
+from foamcase import copy_case, remove_entry, run, set_entry
 
 CP = "constant/couplingProperties"
 
@@ -85,7 +85,7 @@ def apply(case, edits):
         elif entry == "copyto":
             shutil.copytree(path, case / value)
         elif value is None:
-            run(["foamDictionary", "-entry", entry, "-remove", file], cwd=case)
+            remove_entry(case, file, entry)
         else:
             set_entry(case, file, entry, value)
 

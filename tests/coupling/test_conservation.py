@@ -13,7 +13,7 @@ import numpy as np
 import pytest
 from foamlib import FoamFieldFile
 
-from foamcase import copy_case, log_numbers, run, set_entry, set_macros
+from foamcase import copy_case, log_numbers, run, set_entry, set_entries
 
 D = 1e-3
 BOX = 0.01 * 0.01 * 0.02
@@ -32,7 +32,7 @@ TABLE = [
 def test_particle_volume_conserved(tmp_path, row):
     model, nx, nz, ranks, independent = row
     case = copy_case("smokeBox", tmp_path)
-    set_macros(case, "system/blockMeshDict", {"nx": nx, "nz": nz})
+    set_entries(case, "system/blockMeshDict", {"nx": nx, "nz": nz})
     cp = "constant/couplingProperties"
     set_entry(case, cp, "voidFractionModel", model)
     set_entry(case, cp, "mode", "prescribedFluid")

@@ -8,7 +8,7 @@ import pytest
 
 from foamcase import CASES
 
-from scripts import chutecase
+from scripts import caselayer, chutecase
 
 
 @pytest.fixture
@@ -23,7 +23,7 @@ def test_no_wall_particles_by_default(case):
 
 
 def test_wall_particles_are_half_a_bead_heavy_type_2_in_the_dem_box(case):
-    chutecase.set_entry(case, chutecase.COUPLING, "dem/variables/wallParticles", 1)
+    caselayer.set_entry(case / chutecase.COUPLING, "dem/variables/wallParticles", 1)
     a = chutecase.wall_particle_args(case, {"d_p": 2e-3})
     opt = dict(zip(a[::2], a[1::2]))
     assert opt["--wall-particles"] == "contractionWalls"
@@ -34,7 +34,7 @@ def test_wall_particles_are_half_a_bead_heavy_type_2_in_the_dem_box(case):
 
 
 def test_bad_switch_names_the_file_and_key(case):
-    chutecase.set_entry(case, chutecase.COUPLING, "dem/variables/wallParticles", 2)
+    caselayer.set_entry(case / chutecase.COUPLING, "dem/variables/wallParticles", 2)
     with pytest.raises(ValueError, match=r"couplingProperties: dem/variables/wallParticles "
                                          r"must be 0 or 1"):
         chutecase.wall_particle_args(case, {"d_p": 1e-3})
@@ -48,7 +48,7 @@ def test_side_walls_are_planes_unless_a_narrow_exit_follows(case, start, planar)
                           "length": 0.32, "contraction_length": 0.204, "exit_ratio": 0.417,
                           "contraction_start": start}}
     chutecase.sync_geometry(case, geo)
-    var = chutecase.read_dict(case / chutecase.COUPLING)["dem"]["variables"]
+    var = caselayer.read(case / chutecase.COUPLING)["dem"]["variables"]
     assert var["sidePlanar"] == planar and var["b0"] == pytest.approx(0.06)
     z0 = 0.32 - 0.204 if start is None else start
     assert var["contractionStart"] == pytest.approx(z0)

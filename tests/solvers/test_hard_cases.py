@@ -16,7 +16,7 @@ import numpy as np
 import pytest
 from foamlib import FoamFieldFile
 
-from foamcase import log_numbers, run, set_entry, set_macros
+from foamcase import log_numbers, run, set_entry, set_entries
 
 BASE = Path(__file__).resolve().parent / "hardCases" / "column"
 CP = "constant/couplingProperties"
@@ -84,7 +84,7 @@ def test_hard_case(tmp_path, name, mesh, edits, end, error):
     case = tmp_path / name
     shutil.copytree(BASE, case)
     if mesh:
-        set_macros(case, "system/blockMeshDict", mesh)
+        set_entries(case, "system/blockMeshDict", mesh)
     for file, entry, value in edits:
         set_entry(case, file, entry, value)
     set_entry(case, "system/controlDict", "endTime", end)

@@ -11,7 +11,7 @@ import numpy as np
 import pytest
 from foamlib import FoamFieldFile
 
-from foamcase import copy_case, log_numbers, run, set_entry, set_macros
+from foamcase import copy_case, log_numbers, run, set_entry, set_entries
 from scripts.ergun import ergun_gradient, lattice_void_fraction
 
 D, RHO, NU = 1e-3, 10.0, 1.5e-4
@@ -38,7 +38,7 @@ TABLE = [
 def test_ergun_pressure_drop(tmp_path, row):
     U, model, nx, nz, ranks = row
     case = copy_case("verification/ergunBed", tmp_path)
-    set_macros(case, "system/blockMeshDict", {"L": L, "W": W, "nx": nx, "nz": nz})
+    set_entries(case, "system/blockMeshDict", {"L": L, "W": W, "nx": nx, "nz": nz})
     set_entry(case, "constant/couplingProperties", "voidFractionModel", model)
     set_entry(case, "constant/transportProperties", "rho", RHO)
     set_entry(case, "constant/transportProperties", "nu", NU)

@@ -9,7 +9,7 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from foamcase import copy_case, log_numbers, run, set_entry, set_macros
+from foamcase import copy_case, log_numbers, run, set_entry, set_entries
 from scripts.settling import schiller_naumann_ode
 
 # name, d [m], rho_p, rho_f, nu, column height H, end time, DEM dt, steps per coupling,
@@ -41,7 +41,7 @@ def test_settling_velocity(tmp_path, row):
     set_entry(case, cp, "dem/stepsPerCoupling", steps)
     set_entry(case, "constant/transportProperties", "rho", rho_f)
     set_entry(case, "constant/transportProperties", "nu", nu)
-    set_macros(case, "system/blockMeshDict", {"H": H})
+    set_entries(case, "system/blockMeshDict", {"H": H})
     set_entry(case, "system/controlDict", "endTime", t_end)
     set_entry(case, "system/controlDict", "deltaT", dt_dem * steps)
     set_entry(case, "system/controlDict", "writeInterval", t_end)

@@ -11,7 +11,7 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from foamcase import copy_case, run, set_entry, set_macros
+from foamcase import copy_case, run, set_entry, set_entries
 
 D, RHO_P, RHO_F = 1e-3, 2500.0, 1000.0
 W, H, NX, NZ = 0.01, 0.04, 5, 20             # 2 mm cells
@@ -54,7 +54,7 @@ def test_sphere_gains_the_viscous_force(tmp_path, row):
     set_entry(case, "system/controlDict", "writeInterval", t_end)
     bm = case / "system/blockMeshDict"
     bm.write_text(bm.read_text().replace("(2 2 8)", f"({NX} {NX} {NZ})"))
-    set_macros(case, "system/blockMeshDict", {"W": W, "H": H})
+    set_entries(case, "system/blockMeshDict", {"W": W, "H": H})
     # release at the column's centre, printing x-velocity instead of z
     dem = case / "dem/in.liggghts"
     text = dem.read_text().replace("$(v_mesh_zmax-2*v_dp)", "$(0.5*(v_mesh_zmin+v_mesh_zmax))")
