@@ -55,6 +55,9 @@ Foam::liggghtsEngine::liggghtsEngine
     screenFile_(control.demDict().getOrDefault<fileName>("screen", "log.liggghts")),
     firstRun_(true),
     restartFile_(),
+    periodicEvery_(0),
+    periodicInput_(),
+    lastPeriodic_(-1),
     nLocal_(0),
     x_(nullptr), v_(nullptr), radius_(nullptr), density_(nullptr), rmass_(nullptr),
     tag_(nullptr), type_(nullptr), force_(nullptr)
@@ -122,6 +125,7 @@ Foam::liggghtsEngine::liggghtsEngine
             << " simulation box (create_box, or read_restart ${restartFile}"
             << " on a restart): is it empty?" << exit(FatalIOError);
     }
+    readPeriodic(control.demDict());
 
     // One source for the time step: the input must use ${dt_dem}
     const double dt = *static_cast<double*>(lammps_extract_global(lmp_, const_cast<char*>("dt")));
@@ -203,6 +207,14 @@ void Foam::liggghtsEngine::defineVariables
     };
 
     define("dt_dem", control.demTimeStep());
+    // the input's own folder, for the files it includes (an input shared by
+    // scenes lives outside the case)
+    {
+        fileName input(inputFile_);
+        input.expand();
+        if (!input.isAbsolute()) input = runTime.globalPath()/input;
+        command("variable inputDir string \"" + std::string(input.path()) + "\"");
+    }
     define("couple_every", control.demStepsPerCoupling());
 
     // Restart: the input reads the checkpoint instead of creating the box
@@ -297,16 +309,71 @@ void Foam::liggghtsEngine::command(const std::string& cmd)
 }
 
 
-void Foam::liggghtsEngine::run(const label nSteps)
+void Foam::liggghtsEngine::runSteps(const label nSteps)
 {
     // The first run needs LIGGGHTS's set-up; later ones skip it (nothing
-    // is changed between runs but the force array)
+    // is changed between runs but the force array and what the periodic
+    // input does, which sets up again itself)
     OStringStream os;
     os << "run " << nSteps;
     if (!firstRun_) os << " pre no post no";
     command(os.str());
     firstRun_ = false;
+}
+
+
+void Foam::liggghtsEngine::run(const label nSteps)
+{
+    label left = nSteps;
+    do
+    {
+        label chunk = left;
+        if (periodicEvery_ > 0 && left > 0)
+        {
+            const long step = liggghtsInternals::timestep(lmp_);
+            if (step % periodicEvery_ == 0 && step != lastPeriodic_)
+            {
+                // read as a file (an 'include' command from the library
+                // only queues it), so that its jumps and loops work
+                insideDem = true;
+                lammps_file(lmp_, const_cast<char*>(periodicInput_.c_str()));
+                insideDem = false;
+                command("run 0 post no");
+                firstRun_ = false;
+                lastPeriodic_ = step;
+            }
+            chunk = min(left, label(periodicEvery_ - step % periodicEvery_));
+        }
+        runSteps(chunk);
+        left -= chunk;
+    } while (left > 0);
     fetch();
+}
+
+
+void Foam::liggghtsEngine::readPeriodic(const dictionary& demDict)
+{
+    const std::string every = liggghtsInternals::variable(lmp_, "periodicEvery");
+    if (every.empty()) return;
+    const double n = std::atof(every.c_str());
+    periodicInput_ = liggghtsInternals::variable(lmp_, "periodicInput");
+    if (n < 1 || n != std::floor(n) || periodicInput_.empty())
+    {
+        FatalIOErrorInFunction(demDict)
+            << "the LIGGGHTS input " << inputFile_ << " sets periodicEvery "
+            << every << ": it must be a whole number of steps >= 1, with"
+            << " periodicInput the file to include (it is '" << periodicInput_
+            << "')" << exit(FatalIOError);
+    }
+    if (!isFile(periodicInput_))
+    {
+        FatalIOErrorInFunction(demDict)
+            << "the LIGGGHTS input " << inputFile_ << " sets periodicInput "
+            << periodicInput_ << ", which does not exist" << exit(FatalIOError);
+    }
+    periodicEvery_ = label(n);
+    Info<< "DEM: including " << periodicInput_ << " every " << periodicEvery_
+        << " steps" << endl;
 }
 
 

@@ -9,6 +9,13 @@
     before it reads the input, so that no parameter is typed twice, and gives
     access to this rank's own atoms (the scalable owned-atoms path) and the
     writable per-atom force array of fix couple/cfd/force.
+
+    An input that defines the variables periodicEvery (steps) and
+    periodicInput (a file) gets that file read at every step that is a
+    multiple of periodicEvery, followed by a set-up (run 0): LIGGGHTS has no
+    fix that runs commands during a run, and atoms created between runs
+    must be seen by the neighbour lists and every fix (the chute's lattice
+    inflow, cases/chuteShared/inflow.lattice).
 \*---------------------------------------------------------------------------*/
 
 #ifndef liggghtsEngine_H
@@ -32,6 +39,18 @@ class liggghtsEngine
 
     //- The checkpoint this run starts from (empty: a fresh start)
     fileName restartFile_;
+
+    //- Include periodicInput_ every this many steps (0: never)
+    label periodicEvery_;
+    std::string periodicInput_;
+    //- The step it was last included at (-1: never)
+    long lastPeriodic_;
+
+    //- One LIGGGHTS run command of nSteps steps
+    void runSteps(label nSteps);
+
+    //- Read periodicEvery and periodicInput from the input, if it set them
+    void readPeriodic(const dictionary& demDict);
 
     // Owned-atom arrays, valid until the next run
     int nLocal_;

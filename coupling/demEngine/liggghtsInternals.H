@@ -9,6 +9,8 @@
 #ifndef liggghtsInternals_H
 #define liggghtsInternals_H
 
+#include <string>
+
 namespace liggghtsInternals
 {
     //- Does the instance have a simulation box?
@@ -16,6 +18,12 @@ namespace liggghtsInternals
 
     //- How many fixes of this style (exact name) the instance has
     int nFixesOfStyle(void* lmp, const char* style);
+
+    //- The current time step number
+    long timestep(void* lmp);
+
+    //- A variable's value as text ("" if the input defines none)
+    std::string variable(void* lmp, const char* name);
 }
 
 #endif
