@@ -131,3 +131,28 @@ def test_an_inflow_denser_than_the_lattice_is_an_error(tmp_path):
     assert proc.returncode != 0
     assert re.search(r"constant/couplingProperties: dem/variables/alphaIn 0\.7 is above the "
                      r"lattice inflow capacity 0\.5\d+", text), text[-2000:]
+
+
+def test_a_continued_run_is_bit_identical(tmp_path):
+    """0.1 s in one run against 0.05 s and a second ./Allrun that continues from the 0.05 s
+    checkpoint, on 2 ranks: the same dumps, byte for byte (the layers' beads and velocities come
+    from hashes of the atom ids, the held layer is held again at once)."""
+    dumps = {}
+    for name, first in (("whole", 0.1), ("continued", 0.05)):
+        case = copy_case("chuteDry", tmp_path / name)
+        (case / "presets/test").write_text(
+            (PRESET % {"t": first, "alpha": 0.25, "dump": 3 * layer_period()})
+            .replace(f"writeInterval {first};", "writeInterval 0.05;"))
+        run(["./Allrun", "test", "parallel"], cwd=case, timeout=300)
+        if first < 0.1:
+            layer = case / "system/controlDict.preset"
+            text = layer.read_text()
+            assert "endTime 0.05;" in text
+            layer.write_text(text.replace("endTime 0.05;", "endTime 0.1;"))
+            out = run(["./Allrun", "test", "parallel"], cwd=case, timeout=300).stdout
+            assert "continuing the 'test' run from time 0.05" in out
+        dumps[name] = {p.name: p.read_bytes() for p in (case / "dem/out").glob("dump.*.liggghts")}
+    after = [n for n in dumps["whole"] if int(n.split(".")[1]) * DT > 0.05 + 1e-9]
+    assert after
+    for n in after:
+        assert dumps["continued"].get(n) == dumps["whole"][n], f"{n} differs after the restart"
