@@ -76,15 +76,52 @@ def wall_particle_args(case: Path, mesh: Mapping[str, Any]) -> list[str]:
             "--box-pad", repr(DEM_BOX_PAD)]
 
 
-def make_mesh(case: Path, mesh: Mapping[str, Any]) -> dict:
-    cmd = [str(PROJECT / "meshes/make"), "chute", *mesh_args(mesh), "--case", str(case),
-           *wall_particle_args(case, mesh)]
+def permeable_walls(case: Path, walls: Sequence[str]) -> bool:
+    """The case's DEM variable ``permeableWalls`` (default 0): 1 meshes the fluid as the whole
+    box, the contraction walls being only the fixed particles, which the fluid sees through
+    the void fraction (the paper: "wall permeability in the liquid-solid simulations");
+    0 cuts the contraction out of the fluid mesh."""
+    var = read(case / COUPLING).get("dem", {}).get("variables", {})
+    flag = var.get("permeableWalls", 0)
+    if flag not in (0, 1):
+        raise ValueError(f"{case / COUPLING}: dem/variables/permeableWalls must be 0 or 1, "
+                         f"got {flag!r}")
+    if flag == 1 and not walls:
+        raise ValueError(f"{case / COUPLING}: dem/variables/permeableWalls 1 needs "
+                         "wallParticles 1 (the particles are then the only contraction walls)")
+    return flag == 1
+
+
+#: b_c/b_0 of the fluid mesh with permeable walls: the box (meshes/make needs b_c < b_0)
+BOX_EXIT_RATIO = 0.999
+
+
+def _meshes(cmd: list[str], case: Path, log: Path) -> None:
     print("  " + " ".join(cmd[1:]))
     proc = subprocess.run(cmd, capture_output=True, text=True)
-    (case / "log.meshes").write_text(proc.stdout + proc.stderr)
+    with log.open("a") as f:
+        f.write(proc.stdout + proc.stderr)
     if proc.returncode != 0:
-        raise RuntimeError(f"meshes/make failed (exit {proc.returncode}), see {case}/log.meshes:\n"
+        raise RuntimeError(f"meshes/make failed (exit {proc.returncode}), see {log}:\n"
                            f"{(proc.stdout + proc.stderr)[-2000:]}")
+
+
+def make_mesh(case: Path, mesh: Mapping[str, Any]) -> dict:
+    walls = wall_particle_args(case, mesh)
+    log = case / "log.meshes"
+    log.write_text("")
+    make = [str(PROJECT / "meshes/make"), "chute"]
+    if permeable_walls(case, walls):
+        # the fluid: the box (its STLs aside); the DEM's walls, wall particles and geometry:
+        # the contraction, meshed in a scratch case whose fluid mesh is dropped
+        import tempfile
+        _meshes([*make, *mesh_args({**mesh, "exit_ratio": BOX_EXIT_RATIO}), "--case", str(case),
+                 "--dem-dir", str(case / "dem/fluidBox")], case, log)
+        with tempfile.TemporaryDirectory(prefix="chute-walls-") as tmp:
+            _meshes([*make, *mesh_args(mesh), "--case", tmp, "--dem-dir",
+                     str(case / "dem/mesh"), "--no-check", *walls], case, log)
+    else:
+        _meshes([*make, *mesh_args(mesh), "--case", str(case), *walls], case, log)
     return json.loads((case / "dem/mesh/geometry.json").read_text())
 
 

@@ -54,3 +54,34 @@ def test_side_walls_are_planes_unless_a_narrow_exit_follows(case, start, planar)
     assert var["contractionStart"] == pytest.approx(z0)
     assert var["contractionEnd"] == pytest.approx(z0 + 0.204)
     assert var["bc"] == pytest.approx(0.417 * 0.06)
+
+
+def test_permeable_walls_need_wall_particles(case):
+    caselayer.set_entry(case / chutecase.COUPLING, "dem/variables/permeableWalls", 1)
+    with pytest.raises(ValueError, match=r"couplingProperties: dem/variables/permeableWalls 1 "
+                                         r"needs wallParticles 1"):
+        chutecase.make_mesh(case, {"d_p": 1e-3})
+
+
+def test_permeable_walls_mesh_the_fluid_as_the_box(tmp_path):
+    """permeableWalls 1: the fluid mesh's volume is the whole box's (b_0 h l, to the box
+    exit ratio), while the DEM's geometry and wall particles are the contraction's."""
+    import json
+    from meshes.foam import measure
+    c = tmp_path / "chuteSlurry"
+    for d in ("constant", "system"):
+        shutil.copytree(CASES / "chuteSlurry" / d, c / d)
+    caselayer.set_entries(c / chutecase.COUPLING, {"dem/variables/wallParticles": 1,
+                                                   "dem/variables/permeableWalls": 1})
+    mesh = {"length": 0.05, "width": 0.02, "height": 0.01, "contraction_length": 0.03,
+            "exit_ratio": 0.5, "gate_height": 0.006, "d_p": 1e-3}
+    geo = chutecase.make_mesh(c, mesh)
+    assert geo["parameters"]["exit_ratio"] == 0.5
+    assert (c / "dem/mesh/walls.data").stat().st_size > 0
+    box = 0.05 * 0.02 * 0.01
+    cut = box - 0.5 * 0.03 * (1 - 0.5) * 0.02 * 0.01        # the two wedges the walls cut out
+    vol = measure(c).volume
+    assert vol == pytest.approx(box, rel=2 * (1 - chutecase.BOX_EXIT_RATIO))
+    assert json.loads((c / "dem/fluidBox/geometry.json").read_text())["exact"]["volume"] \
+        == pytest.approx(vol, rel=1e-9)
+    assert vol > cut * 1.05
