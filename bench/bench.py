@@ -370,6 +370,36 @@ def chute_walls(work: Path, quick: bool) -> list[dict]:
     return rows
 
 
+def model_levels(work: Path, quick: bool) -> list[dict]:
+    """The chute's model hierarchy on the dry Fig. 4 set-up, timed in this invocation: the
+    inviscid theory and the shallow model with the friction calibrated in
+    cases/shallowCalibration (side walls frictionless and with the beads' mu), each against
+    the committed DEM run (cases/chuteDry/results/fig4; its cost is that run's, not this
+    invocation's) by scripts.modelerror."""
+    calib = ROOT / "cases/shallowCalibration/results/shallowProperties"
+    dem = ROOT / "cases/chuteDry/results/fig4/dry-profiles.csv"
+    prov = json.loads((ROOT / "cases/chuteDry/results/fig4/dry-summary.json").read_text())
+    prov = prov["provenance"]
+    out = work / "model_levels"
+    out.mkdir(parents=True, exist_ok=True)
+    models = []
+    for wall in ("0", "0.344"):
+        folder = out / f"shallow-wallmu{wall}"
+        timed([sys.executable, "-m", "scripts.shallow", "--preset", "chute-wet", "--friction",
+               "pouliquen", "--constants", str(calib), "--alpha-in",
+               str(prov["inflow"]["alpha_in"]), "--wall-mu", wall, "--no-plot", "--out",
+               str(folder)], ROOT, str(out / f"log.shallow{wall}"))
+        models += ["--model", f"shallow, calibrated, mu_w {wall}={folder}"]
+    table = out / "modelerror.csv"
+    timed([sys.executable, "-m", "scripts.modelerror", "--dem", str(dem), "--dem-cost",
+           str(prov["ranks"] * prov["wall_time_s"]), "--dem-note",
+           f"{prov['ranks']} ranks x {prov['wall_time_s']:.0f} s wall (committed run)",
+           "--ratio", "0.417", *models, "--out", str(table)], ROOT, str(out / "log.modelerror"))
+    import csv
+    with table.open() as f:
+        return list(csv.DictReader(f))
+
+
 # ----------------------------------------------------------------------------
 # the bed: a packed lattice of beads at rest in a closed box of water (coupled),
 # built from cases/smokeBox; the timing, scaling, memory and standalone cases
@@ -630,6 +660,8 @@ def main(argv=None) -> int:
     R["chute_stages"] = safe_run("chuteSlurry small", chute_stages, work, q)
     stamp("where the time goes: the chute's walls")
     R["chute_walls"] = safe_run("chuteDry walls", chute_walls, work, q)
+    stamp("speed against error: the chute's model levels")
+    R["model_levels"] = safe_run("chute model levels", model_levels, work, q)
     # the recommended interval: the longest of the sweep within its tolerance
     ok = [r["spc"] for r in R["fluidbed"] if r["knob"] in ("baseline", "coupling interval")
           and r["dt"] == FB_BASE["dt"] and r["error"] <= report.TOL["fluidbed"]]

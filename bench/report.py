@@ -183,6 +183,20 @@ def write(R: dict, out: Path) -> None:
                      f"{pct(r['error'])} at {r['loop'] / rows[0]['loop']:.2f}× cost") for r in rr[1:]))
     L.append("")
 
+    ml = R.get("model_levels")
+    if ml:
+        L.append("**The chute's model levels** (dry Fig. 4 set-up, b_c/b_0 0.417): the inviscid 1-D "
+                 "theory, the shallow model with the basal friction calibrated from the project's "
+                 "DEM (cases/shallowCalibration), each against the committed DEM run "
+                 "(cases/chuteDry/results/fig4, whose cost is that run's); Fr = u/√(g h) at the "
+                 "contraction's entrance and end, mean relative errors over x/L ∈ [−0.5, 0.98]:\n")
+        cell = lambda v: g(float(v)) if v not in ("", None) else "—"
+        L.append(table(["level", "regime", "Fr entrance", "Fr end", "L1 depth", "L1 u", "L1 Fr",
+                        "cost [s]", "cost is"],
+                       [[r["level"], r["regime"], cell(r["Fr_entrance"]), cell(r["Fr_end"]),
+                         cell(r["L1_rel_depth"]), cell(r["L1_rel_u"]), cell(r["L1_rel_Fr"]),
+                         cell(r["cost_s"]), r["cost_note"]] for r in ml]) + "\n")
+
     # ------------------------------------------------------------------ stages
     st = R["stages"]
     ref = next(r for r in st if r["spc"] == R["stages_ref_spc"])
