@@ -102,10 +102,11 @@ def layer_of(file: Path) -> Path:
 
 def includes_layer(file: Path) -> bool:
     """Whether the dictionary ends with #includeIfPresent "<name>.preset"."""
-    keys = list(_foamfile(file).keys())
+    f = _foamfile(file)
+    keys = list(f.keys())
     if not keys or keys[-1] != INCLUDE:
         return False
-    return str(_foamfile(file)[INCLUDE]).strip('"') == layer_of(file).name
+    return str(f.getall(INCLUDE)[-1]).strip('"') == layer_of(file).name
 
 
 def _plain(d: Mapping[str, Any]) -> dict[str, Any]:
@@ -125,7 +126,7 @@ def read(file: str | Path) -> dict[str, Any]:
         if k is None or k == "FoamFile":
             continue
         if k.startswith("#include"):
-            for name in f.getall(k) if hasattr(f, "getall") else [f[k]]:
+            for name in f.getall(k):
                 inc = file.parent / str(name).strip('"')
                 if inc.is_file():
                     merge(out, read(inc))
