@@ -4,9 +4,12 @@
 
 Runs beside the solver. Every ``poll`` seconds it reads the DEM dumps written since its last
 look (``dem/out/dump.<step>.liggghts``, flowing beads only: atom type 1), adds their particle
-count and solid mass flux through planes across the stream (``--planes``, fractions of the
-chute length) to the time series, and applies the project's steady-state detection
-(:mod:`scripts.steady`, the same as the post-processing). When every series is steady from
+count, solid mass flux through planes across the stream (``--planes``, fractions of the
+chute length) and the number of beads held between each plane and the next (the last: to the
+outlet) to the time series, and applies the project's steady-state detection
+(:mod:`scripts.steady`, the same as the post-processing). The holdups catch a jump that grows
+slowly from the contraction's end: it fills the last segments by tens of percent while the
+total count moves by a few. When every series is steady from
 ``t_s`` and the last dump is at ``t_s + tau`` or later, it writes ``dem/steady.json`` (t_s,
 the stop time, the series' levels) and creates the stop file that the case's ``abort``
 function object watches (``system/controlDict``: ``action writeNow``): the solver writes the
@@ -35,7 +38,7 @@ _STEP = re.compile(r"dump\.(\d+)\.liggghts$")
 
 
 class SeriesReader:
-    """Particle count and slab mass flux per dump, read incrementally."""
+    """Particle count, slab mass flux and segment holdups per dump, read incrementally."""
 
     def __init__(self, out: Path, dt: float, planes: np.ndarray, half_width: float,
                  density: float, types: tuple[int, ...] = (1,), axis: int = 2):
@@ -58,14 +61,17 @@ class SeriesReader:
         for f in files:
             for fr in iter_frames(str(f), self.dt):
                 fr = fr.of_types(self.types)
+                n = len(self.planes)
                 if len(fr) == 0:
-                    q = np.zeros(len(self.planes))
+                    q, held = np.zeros(n), np.zeros(n)
                 else:
                     pos = fr.positions()
                     w = self.density * fr.volume()
                     q = slab_flux(pos[:, self.axis], fr["v" + "xyz"[self.axis]], w,
                                   self.planes, self.half)
-                self.rows.append([fr.time, float(len(fr)), *q])
+                    seg = np.searchsorted(self.planes, pos[:, self.axis], side="right") - 1
+                    held = np.bincount(seg[seg >= 0], minlength=n)[:n].astype(float)
+                self.rows.append([fr.time, float(len(fr)), *q, *held])
             self.seen.add(int(_STEP.match(f.name).group(1)))  # type: ignore[union-attr]
         self.rows.sort()
         return len(files)
@@ -73,8 +79,11 @@ class SeriesReader:
     def series(self) -> tuple[np.ndarray, dict[str, np.ndarray]]:
         a = np.array(self.rows, float)
         out = {"count": a[:, 1]}
+        n = len(self.planes)
         for k, z in enumerate(self.planes):
             out[f"flux_z{z:.4g}"] = a[:, 2 + k]
+        for k, z in enumerate(self.planes):
+            out[f"holdup_z{z:.4g}+"] = a[:, 2 + n + k]
         return a[:, 0], out
 
 
