@@ -28,7 +28,9 @@ if (coupling.mode() == couplingControl::couplingMode::coupled)
         label worstCell = -1;
         forAll(K, c)
         {
-            if (K[c] > 0)
+            // a smoothed drag reaches cells whose eps rounds to 1: no
+            // particle there to respond
+            if (K[c] > 0 && eP[c] < 1)
             {
                 const scalar tau =
                     (rhoP + addedMassCa*rhoF)*(1 - eP[c])/(rhoF*K[c]);

@@ -13,6 +13,8 @@ fields they sample spread over b particle diameters, whatever the cells.
 - Momentum: coupled smokeBox (its 2 mm cells; formulation A, drag and pressure gradient):
   what the particles receive equals what the fluid loses with smoothing on, serial and on
   2 ranks.
+- The fluidized bed's frictional pressure drop against the bed's buoyant weight, and its
+  eps against the unsmoothed run's.
 - Bad input: a clear error naming the file and the key."""
 from __future__ import annotations
 
@@ -158,6 +160,50 @@ def test_momentum_exchanged_with_smoothing(tmp_path, ranks):
     print(f"np{ranks}: largest momentum error {max(errors):.2e}")
     assert max(errors) < 1e-8      # regression check: measured 1.2e-9 serial, 9e-10 on 2 ranks
     assert "smoothing (part of void fraction and forces)" in log
+
+
+# ---------------------------------------------------------------------------
+# fluidized bed (cases/verification/fluidizedBed: 2,025 beads of 1 mm, coupled, formulation B)
+
+BED = dict(n=2025, d=1e-3, rho_p=2500.0, rho_f=1000.0, nu=1e-6, width=0.01, length=0.06,
+           U=0.03, dt_dem=1e-5)
+# the bed's mean eps without smoothing at 0.5 cells/d (bench/RESULTS.md, DiFelice): 0.582
+EPS_UNSMOOTHED = 0.582
+
+# name, cells across the 1 cm column, bandwidth, largest dP error, largest eps change
+FLUIDBED = [
+    ("0.5-cells-per-d", 5, 3, 0.03, 0.02),
+]
+
+
+@pytest.mark.parametrize("row", FLUIDBED, ids=[r[0] for r in FLUIDBED])
+def test_fluidized_bed_with_smoothing(tmp_path, row):
+    """The frictional pressure drop equals the buoyant weight per area (exact at steady
+    fluidization) and the bed's eps stays what it is without smoothing; no bead lost."""
+    from scripts.fluidbed import evaluate
+
+    name, nx, bandwidth, tol_dp, tol_eps = row
+    t_end, t_from = 0.4, 0.15
+    case = copy_case("verification/fluidizedBed", tmp_path)
+    set_top(case, "system/blockMeshDict", {"nx": nx, "nz": 6 * nx})
+    set_entry(case, CP, "forceModels/drag", "{ type DiFelice; }")
+    set_entry(case, CP, "smoothing", smoothing(bandwidth))
+    set_entry(case, "system/controlDict", "endTime", t_end)
+    set_entry(case, "system/controlDict", "writeInterval", t_end)
+    run(["./Allrun"], cwd=case, timeout=600)
+
+    log = (case / "log.vansDemFoam").read_text()
+    assert "Coupling: smoothing diffusion" in log
+    assert set(log_numbers(log, "Coupling: particles")[1:]) == {BED["n"]}
+    assert max(log_numbers(log, "volume error")) < 1e-12
+    assert max(log_numbers(log, "momentum error")) < 1e-8
+    r = evaluate(case, t_from=t_from, **BED)
+    eps_change = abs(r["eps_bed"] - EPS_UNSMOOTHED) / EPS_UNSMOOTHED
+    print(f"{name}: dP_fr {r['dp_fr']:.2f} Pa vs {r['dp_theory']:.2f} Pa (error "
+          f"{100 * r['dp_error']:.2f} %), eps {r['eps_bed']:.4f} ({100 * eps_change:.2f} % "
+          f"from the unsmoothed {EPS_UNSMOOTHED})")
+    assert r["dp_error"] < tol_dp
+    assert eps_change < tol_eps
 
 
 # ---------------------------------------------------------------------------

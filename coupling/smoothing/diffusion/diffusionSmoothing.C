@@ -155,6 +155,14 @@ void Foam::diffusionSmoothing::smooth(scalarField& f) const
         }
     }
 
+    // Diffusion reaches every cell: tails below round-off of the largest
+    // value are dropped (denormal numbers slow every later operation)
+    const scalar cut = 1e-15*gMax(mag(x));
+    forAll(x, c)
+    {
+        if (mag(x[c]) < cut) x[c] = 0;
+    }
+
     // The solve keeps sum(V f) only to its tolerance (the residual's sum is
     // what it loses): the defect goes back in proportion to |f|, so that the
     // particle volume and the exchanged momentum are kept to round-off
