@@ -6,7 +6,7 @@ fields they sample spread over b particle diameters, whatever the cells.
   is divided by the sampled eps) against the Schiller-Naumann ODE (scripts/settling.py) at
   0.5, 1 and 2 cells per diameter, serial and on 2 ranks (the sphere falls across the
   processor boundary, so the diffusion runs across it); without smoothing the particle's
-  own cell holds its volume and the drag is 4 % (0.5 cells/d) to 54 % (2 cells/d) off.
+  own cell holds its volume and the velocity is 4 % (0.5 cells/d) to 50 % (2 cells/d) off.
 - Particle volume: sum pi d^3/6 = sum (1 - eps) V to 1e-12 with smoothing on (smokeBox's
   300 beads falling through prescribed fluid), from the log and independently from the
   written field, serial and on 2 ranks.
