@@ -31,6 +31,7 @@ from foamcase import copy_case, project_env  # noqa: E402
 from scripts.caselayer import set_entries, set_entry  # noqa: E402
 from scripts.settling import schiller_naumann_ode, settling_errors  # noqa: E402
 from scripts.fluidbed import evaluate as fluidbed_evaluate  # noqa: E402
+from scripts.ergun import ergun_gradient  # noqa: E402
 import test_ergunBed as ergun_ref  # noqa: E402  (the Ergun reference and lattice of the test)
 
 from bench import peers, process, report  # noqa: E402
@@ -191,7 +192,7 @@ def ergun_run(work: Path, tag: str, nx, model, drag, ranks, U) -> dict:
     pz = p.reshape(nz, nx * nx).mean(axis=1)
     z = (np.arange(nz) + 0.5) * e.L / nz
     dp_sim = -np.polyfit(z, pz, 1)[0] * e.RHO * e.L
-    dp_ref = e.ergun(U) * e.L
+    dp_ref = ergun_gradient(U, e.EPS, e.D, e.RHO, e.NU) * e.L
     ts = timing_summary(res["log"])
     return dict(case="ergun", knob=None, dt=None, spc=None, cells_per_d=e.D * nx / e.W,
                 model=model, drag=drag, ranks=ranks, error=abs(dp_sim - dp_ref) / dp_ref,
