@@ -136,27 +136,18 @@ def bootstrap(runs: list[np.ndarray], dp: float, n: int, seed: int,
             [float(v) for v in np.array(pred).std(axis=0, ddof=1)])
 
 
-def constants_text(template: Path, p: dict, beta: float, dp: float, alpha: float,
-                   status: str) -> str:
-    """The constants dictionary of ``template`` with the fitted pouliquen block, the layers'
-    solid fraction as alphaBulk, and the status."""
-    text = template.read_text()
-    text, n = re.subn(r"alphaBulk\s+[^;]*;", f"alphaBulk       {alpha:.4g};", text, count=1)
-    if n != 1:
-        raise ValueError(f"{template}: no alphaBulk entry")
-    d1 = math.degrees(math.atan(p["tan_delta1"]))
-    d2 = math.degrees(math.atan(p["tan_delta2"]))
-    block = (f"pouliquen\n{{\n    // fitted by scripts.basalfriction (see fit.json beside this file)\n"
-             f"    delta1      {d1:.6g};\n    delta2      {d2:.6g};\n"
-             f"    A           {beta / p['c']:.6g};\n    beta        {beta:.6g};\n"
-             f"    gamma       0;\n    d_p         {dp:.6g};\n}}\n")
-    text, n = re.subn(r"pouliquen\s*\{[^}]*\}\n?", block, text, count=1)
-    if n != 1:
-        raise ValueError(f"{template}: no pouliquen {{ ... }} block to replace")
-    text, n = re.subn(r'status\s+"[^"]*";', f'status          "{status}";', text, count=1)
-    if n != 1:
-        raise ValueError(f"{template}: no status entry")
-    return text
+def write_constants(template: Path, out: Path, p: dict, beta: float, dp: float, alpha: float,
+                    status: str) -> None:
+    """``out``: the constants dictionary of ``template`` with the fitted pouliquen block, the
+    layers' solid fraction as alphaBulk, and the status (edited by scripts.caselayer)."""
+    from scripts.caselayer import set_entries
+    out.write_text(template.read_text())
+    set_entries(out, {
+        "status": f'"{status}"', "alphaBulk": round(alpha, 4),
+        "pouliquen/delta1": math.degrees(math.atan(p["tan_delta1"])),
+        "pouliquen/delta2": math.degrees(math.atan(p["tan_delta2"])),
+        "pouliquen/A": beta / p["c"], "pouliquen/beta": beta, "pouliquen/gamma": 0,
+        "pouliquen/d_p": dp})
 
 
 def figure(path: Path, table: np.ndarray, p: dict, dp: float, floor: float) -> None:
@@ -266,8 +257,8 @@ def main(argv: Sequence[str] | None = None) -> int:
     (a.out / "fit.json").write_text(json.dumps(result, indent=2) + "\n")
     status = (f"calibrated: scripts.basalfriction, {len(per_run)} uniform-chute DEM runs, "
               f"floor {a.floor:g} d_p, Fr {result['Fr_range'][0]:.2g}-{result['Fr_range'][1]:.2g}")
-    (a.out / "shallowProperties").write_text(
-        constants_text(a.constants, p, beta, a.dp, result["alpha_layer_median"], status))
+    write_constants(a.constants, a.out / "shallowProperties", p, beta, a.dp,
+                    result["alpha_layer_median"], status)
     figure(a.out / "friction.png", table, p, a.dp, a.floor)
     print(f"fit: tan d1 = {p['tan_delta1']:.4f} +- {err['tan_delta1']:.4f}, tan d2 = "
           f"{p['tan_delta2']:.4f} +- {err['tan_delta2']:.4f}, c = {p['c']:.4g} "

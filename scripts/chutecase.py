@@ -96,7 +96,7 @@ def permeable_walls(case: Path, walls: Sequence[str]) -> bool:
 BOX_EXIT_RATIO = 0.999
 
 
-def _meshes(cmd: list[str], case: Path, log: Path) -> None:
+def _meshes(cmd: list[str], log: Path) -> None:
     print("  " + " ".join(cmd[1:]))
     proc = subprocess.run(cmd, capture_output=True, text=True)
     with log.open("a") as f:
@@ -116,12 +116,12 @@ def make_mesh(case: Path, mesh: Mapping[str, Any]) -> dict:
         # the contraction, meshed in a scratch case whose fluid mesh is dropped
         import tempfile
         _meshes([*make, *mesh_args({**mesh, "exit_ratio": BOX_EXIT_RATIO}), "--case", str(case),
-                 "--dem-dir", str(case / "dem/fluidBox")], case, log)
+                 "--dem-dir", str(case / "dem/fluidBox")], log)
         with tempfile.TemporaryDirectory(prefix="chute-walls-") as tmp:
             _meshes([*make, *mesh_args(mesh), "--case", tmp, "--dem-dir",
-                     str(case / "dem/mesh"), "--no-check", *walls], case, log)
+                     str(case / "dem/mesh"), "--no-check", *walls], log)
     else:
-        _meshes([*make, *mesh_args(mesh), "--case", str(case), *walls], case, log)
+        _meshes([*make, *mesh_args(mesh), "--case", str(case), *walls], log)
     return json.loads((case / "dem/mesh/geometry.json").read_text())
 
 
