@@ -28,10 +28,10 @@ sys.path.insert(0, str(ROOT / "tests"))
 sys.path.insert(0, str(ROOT / "tests/cases/verification"))
 
 from foamcase import copy_case, project_env  # noqa: E402
-from scripts.caselayer import set_entries, set_entry  # noqa: E402
-from scripts.settling import schiller_naumann_ode, settling_errors  # noqa: E402
-from scripts.fluidbed import evaluate as fluidbed_evaluate  # noqa: E402
-from scripts.ergun import ergun_gradient  # noqa: E402
+from cfddem.caselayer import set_entries, set_entry  # noqa: E402
+from cfddem.settling import schiller_naumann_ode, settling_errors  # noqa: E402
+from cfddem.fluidbed import evaluate as fluidbed_evaluate  # noqa: E402
+from cfddem.ergun import ergun_gradient  # noqa: E402
 import test_ergunBed as ergun_ref  # noqa: E402  (the Ergun reference and lattice of the test)
 
 from bench import peers, process, report  # noqa: E402
@@ -376,7 +376,7 @@ def model_levels(work: Path, quick: bool) -> list[dict]:
     inviscid theory and the shallow model with the friction calibrated in
     cases/shallowCalibration (side walls frictionless and with the beads' mu), each against
     the committed DEM run (cases/chuteDry/results/fig4; its cost is that run's, not this
-    invocation's) by scripts.modelerror."""
+    invocation's) by cfddem.modelerror."""
     calib = ROOT / "cases/shallowCalibration/results/shallowProperties"
     dem = ROOT / "cases/chuteDry/results/fig4/dry-profiles.csv"
     prov = json.loads((ROOT / "cases/chuteDry/results/fig4/dry-summary.json").read_text())
@@ -386,13 +386,13 @@ def model_levels(work: Path, quick: bool) -> list[dict]:
     models = []
     for wall in ("0", "0.344"):
         folder = out / f"shallow-wallmu{wall}"
-        timed([sys.executable, "-m", "scripts.shallow", "--preset", "chute-wet", "--friction",
+        timed([sys.executable, "-m", "cfddem.shallow", "--preset", "chute-wet", "--friction",
                "pouliquen", "--constants", str(calib), "--alpha-in",
                str(prov["inflow"]["alpha_in"]), "--wall-mu", wall, "--no-plot", "--out",
                str(folder)], ROOT, str(out / f"log.shallow{wall}"))
         models += ["--model", f"shallow, calibrated, mu_w {wall}={folder}"]
     table = out / "modelerror.csv"
-    timed([sys.executable, "-m", "scripts.modelerror", "--dem", str(dem), "--dem-cost",
+    timed([sys.executable, "-m", "cfddem.modelerror", "--dem", str(dem), "--dem-cost",
            str(prov["ranks"] * prov["wall_time_s"]), "--dem-note",
            f"{prov['ranks']} ranks x {prov['wall_time_s']:.0f} s wall (committed run)",
            "--ratio", "0.417", *models, "--out", str(table)], ROOT, str(out / "log.modelerror"))

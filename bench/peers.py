@@ -21,8 +21,8 @@ from pathlib import Path
 
 import numpy as np
 
-from scripts.fluidbed import buoyant_weight_per_area
-from scripts.settling import terminal_velocity
+from cfddem.fluidbed import buoyant_weight_per_area
+from cfddem.settling import terminal_velocity
 
 HEADER = """FoamFile
 {{
@@ -226,7 +226,7 @@ BED = dict(
 def terminal_velocity_sn(d: float, rho_p: float, rho_f: float, nu: float,
                          g: float = 9.81) -> tuple[float, float]:
     """(u_t, Re_t) of a sphere settling with Schiller-Naumann drag (Schiller & Naumann
-    1933): scripts.settling.terminal_velocity, the reference of the settling checks."""
+    1933): cfddem.settling.terminal_velocity, the reference of the settling checks."""
     u_t = terminal_velocity(d, rho_p, rho_f, nu, g)
     return u_t, u_t * d / nu
 
@@ -284,7 +284,7 @@ def bed_eps_drag_balance(d: float, rho_p: float, rho_f: float, nu: float, U: flo
 def bed_dp_theory(n: int, d: float, rho_p: float, rho_f: float, W: float,
                   g: float = 9.81) -> float:
     """Frictional pressure drop of a fully fluidized bed [Pa] in a W x W column: its
-    buoyant weight per cross-section (scripts.fluidbed, the reference of our case)."""
+    buoyant weight per cross-section (cfddem.fluidbed, the reference of our case)."""
     return buoyant_weight_per_area(n, d, rho_p, rho_f, W * W, g)
 
 

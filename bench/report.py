@@ -99,10 +99,10 @@ def write(R: dict, out: Path) -> None:
     L.append("## 1. Speed against error\n")
     L.append("*Settling*: cases/verification/settlingSphere (1 mm glass in water, prescribed "
              "quiescent fluid, 0.15 s), error = max |v − v_ODE| / u_t over the history against the "
-             "Schiller–Naumann ODE (scripts/settling.py). *Ergun*: cases/verification/ergunBed "
+             "Schiller–Naumann ODE (cfddem/settling.py). *Ergun*: cases/verification/ergunBed "
              "(1,024 frozen beads, U = 0.01 m/s), error = |ΔP − ΔP_Ergun| / ΔP_Ergun. *Fluidized "
              "bed*: cases/verification/fluidizedBed (2,025 glass beads of 1 mm in water at 0.03 m/s, "
-             "coupled, 0.4 s, averages over t ≥ 0.15 s; scripts/fluidbed.py), error = |ΔP_fr − W/A| / "
+             "coupled, 0.4 s, averages over t ≥ 0.15 s; cfddem/fluidbed.py), error = |ΔP_fr − W/A| / "
              "(W/A), the buoyant weight per area being exact at steady fluidization; the extra "
              "column is the bed expansion against Richardson–Zaki (semi-empirical: it judges the "
              "drag law, not the numerics). One knob varied "

@@ -1,5 +1,5 @@
 """Helpers the tests use to run the real tools: the project environment,
-copies of case folders, dictionary edits (scripts.caselayer, the project's one
+copies of case folders, dictionary edits (cfddem.caselayer, the project's one
 way), and the numbers libcoupling prints in its log."""
 from __future__ import annotations
 
@@ -10,7 +10,7 @@ import signal
 import subprocess
 from pathlib import Path
 
-from scripts import caselayer
+from cfddem import caselayer
 
 PROJECT = Path(__file__).resolve().parents[1]
 CASES = PROJECT / "cases"

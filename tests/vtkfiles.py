@@ -1,6 +1,6 @@
-"""Reading what scripts.particlevtk writes, independently of it: VTU files through a VTK
+"""Reading what cfddem.particlevtk writes, independently of it: VTU files through a VTK
 reader (the ``vtk`` module when installed, else meshio) and the .pvd collection's XML, and the
-check of a case's collection against its LIGGGHTS dumps (tests/scripts, tests/cases)."""
+check of a case's collection against its LIGGGHTS dumps (tests/cfddem, tests/cases)."""
 from __future__ import annotations
 
 import xml.etree.ElementTree as ET
@@ -9,7 +9,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from scripts.dump import iter_dump
+from cfddem.dump import iter_dump
 
 
 def read_vtu(path: Path) -> tuple[int, np.ndarray, dict[str, np.ndarray]]:

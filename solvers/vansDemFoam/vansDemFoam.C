@@ -101,7 +101,7 @@ int main(int argc, char *argv[])
             cloud.checkpoint();
         }
 
-        // Progress (read by scripts.progress for the terminal): simulated
+        // Progress (read by cfddem.progress for the terminal): simulated
         // time, share done, particles, wall time and time left, h:mm:ss
         const scalar done = (runTime.value() - tStart)/max(tEnd - tStart, VSMALL);
         const scalar elapsed = wallClock.elapsedTime();

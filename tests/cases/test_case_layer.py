@@ -17,7 +17,7 @@ import pytest
 
 from foamcase import PROJECT, project_env, run
 
-from scripts import caselayer
+from cfddem import caselayer
 
 
 def _git(repo: Path, *args: str) -> str:
@@ -90,7 +90,7 @@ def test_chute_presets_leave_the_case_clean(tmp_path, scene):
     presets = [p for s, p in CHUTE if s == scene]
     assert sorted(presets) == sorted(x.name for x in (case / "presets").iterdir())
     for preset in presets:           # in turn: nothing of the one before may stay
-        run(["python", "-m", "scripts.chutecase", "setup", "--case", ".", "--preset", preset],
+        run(["python", "-m", "cfddem.chutecase", "setup", "--case", ".", "--preset", preset],
             cwd=case)
         assert status(case) == "", f"{scene} {preset}: tracked files changed"
         blocks = caselayer.read_preset(case / "presets" / preset)
@@ -126,7 +126,7 @@ def test_bridging_presets_and_run_leave_the_case_clean(tmp_path):
         for name in names:
             assert assert_preset_read(case, caselayer.read_preset(case / "presets" / name)) > 0
     # the last one ('dry 2d'), run to its end: the values the Allrun derives go to the layer too
-    run(["python", "-m", "scripts.caselayer", "set", "system/controlDict",
+    run(["python", "-m", "cfddem.caselayer", "set", "system/controlDict",
          "endTime", "0.002", "writeInterval", "0.002"], cwd=case)
     out = run(["./Allrun"], cwd=case, timeout=300).stdout
     assert "mode dry, 2-D" in out
@@ -148,7 +148,7 @@ def test_a_preset_for_a_dictionary_without_the_include_is_refused(tmp_path):
     case = committed_copy(tmp_path, "bridging")
     bad = tmp_path / "bad"
     bad.write_text('"system/fvSolution" { PIMPLE { nOuterCorrectors 3; } }\n')
-    proc = run(["python", "-m", "scripts.caselayer", "preset", "--case", ".", str(bad)],
+    proc = run(["python", "-m", "cfddem.caselayer", "preset", "--case", ".", str(bad)],
                cwd=case, check=False)
     assert proc.returncode != 0
     assert "system/fvSolution" in proc.stderr and 'fvSolution.preset' in proc.stderr

@@ -1,6 +1,6 @@
 """While a case's solver runs, its progress is on the terminal, not only in the log: every
 Allrun's runApplication/runParallel (etc/caseFunctions) follows log.vansDemFoam with
-scripts.progress. The real smokeBox, serial, on 2 ranks and continued (-restart, the log
+cfddem.progress. The real smokeBox, serial, on 2 ranks and continued (-restart, the log
 log.vansDemFoam.restart): Allrun's stderr ends each run with the solver's last state (simulated
 time, share done, particles, elapsed and ETA as h:mm:ss) and the log's path; the log's own
 progress lines carry h:mm:ss too, not raw seconds."""

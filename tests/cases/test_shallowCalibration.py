@@ -16,7 +16,7 @@ import shutil
 import pytest
 
 from foamcase import CASES, run
-from scripts.basalfriction import law
+from cfddem.basalfriction import law
 
 
 @pytest.fixture(scope="module")

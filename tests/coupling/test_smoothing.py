@@ -3,7 +3,7 @@ bandwidth b; }`, coupling/smoothing): the particles' volume, their deposits and 
 fields they sample spread over b particle diameters, whatever the cells.
 
 - The settling sphere (cases/verification/settlingSphere, one-way, formulation B: the drag
-  is divided by the sampled eps) against the Schiller-Naumann ODE (scripts/settling.py) at
+  is divided by the sampled eps) against the Schiller-Naumann ODE (cfddem/settling.py) at
   0.5, 1 and 2 cells per diameter, serial and on 2 ranks (the sphere falls across the
   processor boundary, so the diffusion runs across it); without smoothing the particle's
   own cell holds its volume and the velocity is 4 % (0.5 cells/d) to 50 % (2 cells/d) off.
@@ -26,7 +26,7 @@ import pytest
 from foamlib import FoamFieldFile
 
 from foamcase import copy_case, log_numbers, run, set_entry
-from scripts.settling import schiller_naumann_ode
+from cfddem.settling import schiller_naumann_ode
 
 CP = "constant/couplingProperties"
 
@@ -180,7 +180,7 @@ FLUIDBED = [
 def test_fluidized_bed_with_smoothing(tmp_path, row):
     """The frictional pressure drop equals the buoyant weight per area (exact at steady
     fluidization) and the bed's eps stays what it is without smoothing; no bead lost."""
-    from scripts.fluidbed import evaluate
+    from cfddem.fluidbed import evaluate
 
     name, nx, bandwidth, tol_dp, tol_eps = row
     t_end, t_from = 0.4, 0.15

@@ -11,7 +11,7 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from scripts.sweep import RunSpec, read_flow, run_sweep
+from cfddem.sweep import RunSpec, read_flow, run_sweep
 
 N_SEEDS = 2
 SMALL = [("constant/couplingProperties", "dem/variables/nParticles", "150")]
@@ -58,7 +58,7 @@ N_FRAMES = 25          # dumps 5 ms apart: 0.005 ... 0.125 s
 
 def _max_position_difference(a_glob: str, b_glob: str) -> float:
     """Frame by frame, the same particles (by id) at the same places: the largest difference."""
-    from scripts.dump import expand_paths, iter_frames
+    from cfddem.dump import expand_paths, iter_frames
     a, b = expand_paths(a_glob), expand_paths(b_glob)
     assert len(a) > N_FRAMES and len(b) > N_FRAMES
     assert [p.split("/")[-1] for p in a[:N_FRAMES + 1]] == \

@@ -2,7 +2,7 @@
 water, two-way coupled), small preset, run for a short simulated time. Asserted physics, not
 files: the bead flux downstream of the sluice gate is the requested Q_p (2 %); every bead stays
 inside the chute (walls tight, none lost: inserted = present + removed at the outlet); the
-steady state is detected (scripts.steady); the flow thickens and slows in front of the
+steady state is detected (cfddem.steady); the flow thickens and slows in front of the
 contraction."""
 from __future__ import annotations
 
@@ -16,8 +16,8 @@ import pytest
 
 from foamcase import PROJECT, copy_case, run
 
-from scripts.dump import iter_dump
-from scripts.tables import read_table
+from cfddem.dump import iter_dump
+from cfddem.tables import read_table
 
 DT = 2.5e-5
 # case, simulated time [s], ranks, beads-in-the-chute range at the end
@@ -121,7 +121,7 @@ def test_no_bead_leaves_through_a_wall(chute_run):
 
 
 def test_steady_state_detected(chute_run):
-    """scripts.profiles found a steady state (count and fluxes through five planes) before the
+    """cfddem.profiles found a steady state (count and fluxes through five planes) before the
     end, and the flux through the chute is the inflow: q = u * (bead volume per length)."""
     name, case, geo, inflow, frames = chute_run
     if name == "chuteSlurry":

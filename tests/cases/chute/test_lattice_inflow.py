@@ -17,7 +17,7 @@ from foamlib import FoamFile
 
 from foamcase import copy_case, run
 
-from scripts.dump import iter_dump
+from cfddem.dump import iter_dump
 
 DT = 2.5e-5
 U_IN = 0.17

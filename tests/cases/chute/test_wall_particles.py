@@ -14,7 +14,7 @@ import pytest
 
 from foamcase import copy_case, run
 
-from scripts.dump import iter_dump
+from cfddem.dump import iter_dump
 
 DT = 2.5e-5
 PRESET = """FoamFile { version 2.0; format ascii; class dictionary; object test; }

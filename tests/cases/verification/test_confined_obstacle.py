@@ -18,7 +18,7 @@ import time
 import pytest
 
 from foamcase import copy_case, run
-from scripts.dragcoefficient import clift_grace_weber, confined_stokes_cd
+from cfddem.dragcoefficient import clift_grace_weber, confined_stokes_cd
 
 HS = confined_stokes_cd(0.1, 0.25)     # 455.48
 CGW = clift_grace_weber(400.0)         # 0.593, unbounded uniform flow

@@ -12,7 +12,7 @@ import pytest
 from foamlib import FoamFieldFile
 
 from foamcase import copy_case, log_numbers, run, set_entry, set_entries
-from scripts.ergun import ergun_gradient, lattice_void_fraction
+from cfddem.ergun import ergun_gradient, lattice_void_fraction
 
 D, RHO, NU = 1e-3, 10.0, 1.5e-4
 N_LAYERS, N_LAT = 16, 8                 # lattice: 16 layers of 8 x 8 spheres

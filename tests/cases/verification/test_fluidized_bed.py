@@ -1,6 +1,6 @@
 """A liquid-fluidized bed (cases/verification/fluidizedBed: 2,025 glass beads of 1 mm in
 water, 0.03 m/s, about 4 U_mf), coupled, against physics nobody here wrote
-(scripts/fluidbed.py):
+(cfddem/fluidbed.py):
 - the frictional pressure drop equals the buoyant weight of the bed per area (exact at
   steady fluidization, whatever the drag law), within TOL_DP;
 - the bed expansion against Richardson-Zaki (semi-empirical: it judges the drag closure),
@@ -14,7 +14,7 @@ import pytest
 from foamlib import FoamFieldFile
 
 from foamcase import copy_case, log_numbers, run, set_entry
-from scripts.fluidbed import evaluate
+from cfddem.fluidbed import evaluate
 
 CP = "constant/couplingProperties"
 BED = dict(n=2025, d=1e-3, rho_p=2500.0, rho_f=1000.0, nu=1e-6, width=0.01, length=0.06,

@@ -1,7 +1,7 @@
 """A single sphere settling in liquid at rest (cases/verification/settlingSphere,
 one-way, prescribed quiescent fluid) against the Schiller-Naumann ODE
     m dv/dt = (m - rho_f V) g - 3 pi mu d (1 + 0.15 Re^0.687) v,
-integrated independently (RK4, scripts/settling.py). Terminal velocity within 1 %, the whole
+integrated independently (RK4, cfddem/settling.py). Terminal velocity within 1 %, the whole
 velocity history within 2 % of u_t, serial and on 2 ranks (the sphere falls
 across the processor boundary)."""
 from __future__ import annotations
@@ -10,7 +10,7 @@ import numpy as np
 import pytest
 
 from foamcase import copy_case, log_numbers, run, set_entry, set_entries
-from scripts.settling import schiller_naumann_ode
+from cfddem.settling import schiller_naumann_ode
 
 # name, d [m], rho_p, rho_f, nu, column height H, end time, DEM dt, steps per coupling,
 # expected u_t from the issue (None: from the ODE only), ranks, DEM processor grid

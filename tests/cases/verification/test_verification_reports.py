@@ -1,4 +1,4 @@
-"""Every verification Allrun ends with its run against its reference (scripts.verification,
+"""Every verification Allrun ends with its run against its reference (cfddem.verification,
 from the reference functions the tests use): post/verification.csv with the case's columns and
 its summary as '# key: value' lines, and post/verification.png. The three cheapest cases run for
 real (a few seconds each), their reported errors within the tolerances of their own tests;
@@ -8,8 +8,8 @@ from __future__ import annotations
 import pytest
 
 from foamcase import copy_case, run
-from scripts import verification
-from scripts.tables import read_table
+from cfddem import verification
+from cfddem.tables import read_table
 
 PNG = b"\x89PNG\r\n\x1a\n"
 

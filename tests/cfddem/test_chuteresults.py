@@ -1,0 +1,57 @@
+"""cfddem.chuteresults: Fr at the contraction's entrance and end beside the paper's values,
+the figures, and the provenance in each run's summary."""
+from __future__ import annotations
+
+import json
+
+import numpy as np
+import pytest
+
+from cfddem import chuteresults
+from cfddem.tables import read_table, write_table
+
+
+def _case(root, name, fr_in, fr_out, paper):
+    case = root / name
+    z = np.linspace(0.0, 0.32, 161)
+    z0, L = 0.116, 0.204
+    xl = (z - z0) / L
+    fr = np.where(xl < 0, fr_in, fr_in + (fr_out - fr_in) * np.clip(xl, 0, 1))
+    cols = {"z": z, "alpha": np.full_like(z, 0.4), "depth": np.full_like(z, 4e-3),
+            "u": fr * np.sqrt(9.81 * 4e-3), "Fr": fr, "x/L": xl}
+    write_table(case / "post/profiles.csv", cols,
+                {"contraction_start": z0, "contraction_end": z0 + L})
+    (case / "post/summary.json").write_text(json.dumps({"t_steady": 1.0}))
+    (case / "reference").mkdir()
+    (case / "reference/paper.csv").write_text(
+        "quantity,coordinate,position,value,uncertainty,source\n"
+        f"Fr,x/L,0,{paper[0]},,paper\nFr,x/L,1,{paper[1]},,paper\n")
+    (case / "provenance.txt").write_text("commit abc123 dirty 0\n")
+    return case
+
+
+def test_froude_table_and_figures(tmp_path):
+    dry = _case(tmp_path, "dry", 2.0, 1.0, (2.5, 0.96))
+    wet = _case(tmp_path, "wet", 1.2, 0.4, (1.4, 0.35))
+    out = tmp_path / "res"
+    assert chuteresults.main(["--run", f"dry={dry}", "--run", f"wet={wet}", "--out", str(out),
+                              "--wall-time", "dry=60"]) == 0
+    rows = [line.split(",") for line in (out / "froude.csv").read_text().splitlines()
+            if not line.startswith(("#", "run"))]
+    got = {(r[0], r[1]): (float(r[4]), float(r[5]), float(r[6])) for r in rows}
+    assert got[("dry", "entrance")][:2] == pytest.approx((2.0, 2.5), abs=0.03)
+    # the end window x/L 0.90-0.98: mean of the linear fall, 2 - 0.94
+    assert got[("dry", "end")][0] == pytest.approx(1.06, abs=0.02)
+    assert got[("wet", "end")][1] == 0.35
+    assert got[("wet", "end")][2] == pytest.approx(got[("wet", "end")][0] - 0.35, abs=1e-3)
+    for png in ("fig3.png", "fig5.png", "froude.png"):
+        assert (out / png).stat().st_size > 1000
+    s = json.loads((out / "dry-summary.json").read_text())
+    assert s["provenance"]["commit"] == "abc123" and s["provenance"]["wall_time_s"] == 60
+    prof, _ = read_table(out / "wet-profiles.csv")
+    assert np.allclose(prof["Fr"][:5], 1.2)
+
+
+def test_missing_profiles_is_a_clear_error(tmp_path, capsys):
+    assert chuteresults.main(["--run", f"x={tmp_path}", "--out", str(tmp_path / "o")]) == 1
+    assert "profiles.csv" in capsys.readouterr().err
