@@ -206,6 +206,19 @@ def setup(case: Path, preset_name: str) -> dict[str, float]:
     return nums
 
 
+# the entries a continued run takes from its preset again (an extended endTime, a closer
+# writeInterval); everything else stays as the run was set up, or the checkpoint would not match
+RUN_CONTROL = "system/controlDict"
+
+
+def continue_run(case: Path, preset_name: str) -> None:
+    """Re-apply the run control of the preset to a case that continues from its checkpoint."""
+    path = preset_path(case.resolve(), preset_name)
+    block = read_preset(path).get(RUN_CONTROL)
+    if block:
+        apply_preset(case, {RUN_CONTROL: block}, source=str(path))
+
+
 def print_numbers(nums: Mapping[str, float]) -> None:
     print("inflow and dimensionless numbers:")
     for k, v in nums.items():
@@ -267,6 +280,9 @@ def main(argv: Sequence[str] | None = None) -> int:
     lt.add_argument("--case", default=".")
     pr = sub.add_parser("prune", help="drop time folders past the latest complete checkpoint")
     pr.add_argument("--case", default=".")
+    co = sub.add_parser("continue", help="re-apply the preset's run control (system/controlDict)")
+    co.add_argument("--case", default=".")
+    co.add_argument("--preset", default="small")
     ld = sub.add_parser("lastdump", help="print the time of the last DEM dump")
     ld.add_argument("--case", default=".")
     ld.add_argument("--dt", type=float, required=True)
@@ -281,6 +297,8 @@ def main(argv: Sequence[str] | None = None) -> int:
             print(f"{latest_time(Path(args.case)):g}")
         elif args.cmd == "prune":
             print(f"{prune_to_checkpoint(Path(args.case)):g}")
+        elif args.cmd == "continue":
+            continue_run(Path(args.case), args.preset)
         elif args.cmd == "lastdump":
             print(f"{last_dump_time(Path(args.case), args.dt):g}")
         else:

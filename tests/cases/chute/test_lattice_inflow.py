@@ -145,12 +145,12 @@ def test_a_continued_run_is_bit_identical(tmp_path):
             .replace(f"writeInterval {first};", "writeInterval 0.05;"))
         run(["./Allrun", "test", "parallel"], cwd=case, timeout=300)
         if first < 0.1:
-            layer = case / "system/controlDict.preset"
-            text = layer.read_text()
-            assert "endTime 0.05;" in text
-            layer.write_text(text.replace("endTime 0.05;", "endTime 0.1;"))
+            # the user's way to run on: a later endTime in the preset, taken up by the continuation
+            preset = case / "presets/test"
+            preset.write_text(preset.read_text().replace("endTime 0.05;", "endTime 0.1;"))
             out = run(["./Allrun", "test", "parallel"], cwd=case, timeout=300).stdout
             assert "continuing the 'test' run from time 0.05" in out
+            assert "endTime 0.1;" in (case / "system/controlDict.preset").read_text()
         dumps[name] = {p.name: p.read_bytes() for p in (case / "dem/out").glob("dump.*.liggghts")}
     after = [n for n in dumps["whole"] if int(n.split(".")[1]) * DT > 0.05 + 1e-9]
     assert after
