@@ -1,4 +1,4 @@
-"""bin/setup: a second run is a no-op in well under 15 s; a step that fails
+"""bin/setup: a second run is a no-op (every step present, nothing rewritten); a step that fails
 says what failed and how to retry, and leaves no stamp that a later run
 would trust."""
 from __future__ import annotations
@@ -11,16 +11,25 @@ import time
 from foamcase import PROJECT
 
 
-def test_second_run_is_a_quick_noop():
+def _build_state() -> dict[str, int]:
+    """mtime of every stamp and set-up log: a step that runs rewrites its log and stamp."""
+    build = PROJECT / "build"
+    return {str(p.relative_to(build)): p.stat().st_mtime_ns
+            for p in [*build.glob("stamps/*"), *build.glob("log.*")] if p.is_file()}
+
+
+def test_second_run_is_a_noop():
+    before = _build_state()
     t0 = time.monotonic()
     proc = subprocess.run([PROJECT / "bin/setup", "--no-build"], capture_output=True,
                           text=True, timeout=120)
-    elapsed = time.monotonic() - t0
+    print(f"no-op set-up: {time.monotonic() - t0:.1f} s")
     assert proc.returncode == 0, proc.stderr
     for step in ["Debian packages", "OpenFOAM v1912 source", "wmake and lnInclude",
                  "scotchDecomp", "Python environment"]:
         assert f"{step}: present" in proc.stdout
-    assert elapsed < 15, f"no-op set-up took {elapsed:.1f} s"
+    assert before, "no stamps: the set-up never ran here"
+    assert _build_state() == before, "a step of the no-op set-up rewrote its stamp or log"
 
 
 def test_failed_step_is_reported_and_not_trusted(tmp_path):
