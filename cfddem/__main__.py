@@ -1,13 +1,18 @@
-"""``python -m cfddem``: list the package's commands, each with its docstring's first line.
+"""``cfddem [<command> [args]]`` (or ``python -m cfddem``): the package's commands.
 
+Without arguments it lists them, each with its docstring's first line; ``cfddem <command> ...``
+runs one (the same as ``python -m cfddem.<command> ...`` and the ``cfddem-<command>`` script).
 Generated from the package's modules, not a typed list: a command is a module with an
-``if __name__ == "__main__":`` block. The modules are read (``ast``), not imported, so the list
-is instant and a module that fails to import still shows.
+``if __name__ == "__main__":`` block and a ``main(argv)``. The modules are read (``ast``), not
+imported, so the list is instant and a module that fails to import still shows.
 """
 
 from __future__ import annotations
 
 import ast
+import importlib
+import sys
+from collections.abc import Sequence
 from pathlib import Path
 
 PACKAGE = Path(__file__).resolve().parent
@@ -45,15 +50,30 @@ def commands() -> list[tuple[str, str]]:
     return [(n, d) for n, d, cmd in modules() if cmd]
 
 
-def main() -> None:
+def listing() -> str:
     cmds = commands()
     width = max((len(n) for n, _ in cmds), default=0)
-    print("post-processing commands (python -m cfddem.<name> --help):")
-    for name, doc in cmds:
-        print(f"  {name:<{width}s}  {doc}")
+    lines = ["usage: cfddem [<command> [args]]   (cfddem <command> --help for one)",
+             "post-processing commands (cfddem <name>, cfddem-<name>, python -m cfddem.<name>):"]
+    lines += [f"  {name:<{width}s}  {doc}" for name, doc in cmds]
     lib = [n for n, _, cmd in modules() if not cmd]
-    print(f"library modules (import cfddem.<name>; cfddem/README.md): {', '.join(lib)}")
+    lines.append(f"library modules (import cfddem.<name>; cfddem/README.md): {', '.join(lib)}")
+    return "\n".join(lines)
+
+
+def main(argv: Sequence[str] | None = None) -> int:
+    args = list(sys.argv[1:] if argv is None else argv)
+    if not args or args[0] in ("-h", "--help"):
+        print(listing())
+        return 0
+    name, rest = args[0], args[1:]
+    if name not in {n for n, _ in commands()}:
+        print(f"cfddem: unknown command {name!r}\n{listing()}", file=sys.stderr)
+        return 2
+    # argparse names the program after argv[0]: the command's usage then reads `cfddem <name>`
+    sys.argv = [f"cfddem {name}", *rest]
+    return importlib.import_module(f"cfddem.{name}").main(rest)
 
 
 if __name__ == "__main__":
-    main()
+    sys.exit(main())
