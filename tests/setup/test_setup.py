@@ -26,7 +26,7 @@ def test_second_run_is_a_noop():
     print(f"no-op set-up: {time.monotonic() - t0:.1f} s")
     assert proc.returncode == 0, proc.stderr
     for step in ["Debian packages", "OpenFOAM v1912 source", "wmake and lnInclude",
-                 "scotchDecomp", "Python environment"]:
+                 "scotchDecomp", "Python environment", "Python package"]:
         assert f"{step}: present" in proc.stdout
     assert before, "no stamps: the set-up never ran here"
     assert _build_state() == before, "a step of the no-op set-up rewrote its stamp or log"
