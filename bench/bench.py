@@ -121,7 +121,8 @@ def attempt(fn, work, tag, **p) -> dict:
         why = report.relative((m.group(1) if m else str(e).splitlines()[0])[:160])
         print(f"  {tag} failed: {why}", flush=True)
         return dict(p, case=None, knob=None, error=float("inf"), terminal_error=float("inf"),
-                    loop=float("nan"), wall=float("nan"), rss=0, failed=why)
+                    loop=float("nan"), wall=float("nan"), rss=0, failed=why,
+                    stopped_by_solver=m is not None)
 
 
 def sweep(fn, work: Path, case: str, base: dict, knobs: dict, cells_per_d, **fixed) -> list[dict]:

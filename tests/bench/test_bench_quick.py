@@ -1,5 +1,7 @@
 """bench/run --quick runs end to end: every section produced finite numbers and
-RESULTS.md with its PNGs. Never asserts a speed (the machine is shared)."""
+RESULTS.md with its PNGs. Never asserts a speed (the machine is shared). A sweep row may
+fail only as a result: the solver stopped it with its own fatal error (a stability limit a
+knob setting crossed), never a crash, a timeout or a missing file."""
 from __future__ import annotations
 
 import json
@@ -14,6 +16,14 @@ def _finite(x) -> bool:
     return isinstance(x, (int, float)) and math.isfinite(x)
 
 
+def _stopped_by_solver(row) -> bool:
+    """A failed row whose run the solver itself ended with a FOAM FATAL ERROR."""
+    if not row.get("failed"):
+        return False
+    assert row.get("stopped_by_solver"), f"run failed, not stopped by the solver: {row['failed']}"
+    return True
+
+
 def test_bench_quick(tmp_path):
     proc = subprocess.run([str(PROJECT / "bench/run"), "--quick", "--out", str(tmp_path)],
                           capture_output=True, text=True, timeout=600)
@@ -25,11 +35,12 @@ def test_bench_quick(tmp_path):
     for png in ("pareto.png", "stages.png", "scaling.png"):
         assert (tmp_path / "results" / png).stat().st_size > 1000
     R = json.loads((tmp_path / "results/results.json").read_text())
+    assert not R.get("failures"), f"sections that did not run: {R['failures']}"
     base = R["settling"][0]
     assert base["knob"] == "baseline" and _finite(base["error"]) and base["error"] < 0.02
     assert _finite(R["ergun"][0]["error"]) and R["ergun"][0]["error"] < 0.02
     for r in R["settling"] + R["ergun"]:
-        assert r.get("failed") or (_finite(r["error"]) and _finite(r["loop"]) and r["loop"] > 0)
+        assert _stopped_by_solver(r) or (_finite(r["error"]) and _finite(r["loop"]) and r["loop"] > 0)
     for p in R["peers"]:
         assert _finite(p["error"]) and _finite(p["wall"])
     ranks = [r for pair in R["ranks"] for r in pair]
@@ -45,7 +56,7 @@ def test_bench_quick(tmp_path):
     fb = R["fluidbed"]
     assert fb[0]["knob"] == "baseline" and _finite(fb[0]["error"]) and fb[0]["error"] < 0.1
     for r in fb:
-        assert r.get("failed") or (_finite(r["eps_bed"]) and 0.4 < r["eps_bed"] < 0.8)
+        assert _stopped_by_solver(r) or (_finite(r["eps_bed"]) and 0.4 < r["eps_bed"] < 0.8)
     for r in R["fb_stages"]:
         assert _finite(r["timing"]["coupling"]) and 0 <= r["reused"] <= 1 and r["particles"] > 0
     assert R["throughput_pairs"] and all(_finite(q["coupled"] / q["alone"])
