@@ -22,20 +22,16 @@ from pathlib import Path
 
 import numpy as np
 
+from bench import peers, process, report
+from bench.process import RunError
+from cfddem import ergun as ergun_bed  # the ergunBed lattice, as its test runs it
+from cfddem.caselayer import set_entries, set_entry
+from cfddem.closures import G, ergun_gradient
+from cfddem.fluidbed import evaluate as fluidbed_evaluate
+from cfddem.foamcase import copy_case, project_env
+from cfddem.settling import schiller_naumann_ode, settling_errors
+
 ROOT = Path(__file__).resolve().parents[1]
-sys.path.insert(0, str(ROOT))
-sys.path.insert(0, str(ROOT / "tests"))
-sys.path.insert(0, str(ROOT / "tests/cases/verification"))
-
-from foamcase import copy_case, project_env  # noqa: E402
-from cfddem.caselayer import set_entries, set_entry  # noqa: E402
-from cfddem.settling import schiller_naumann_ode, settling_errors  # noqa: E402
-from cfddem.fluidbed import evaluate as fluidbed_evaluate  # noqa: E402
-from cfddem.ergun import ergun_gradient  # noqa: E402
-import test_ergunBed as ergun_ref  # noqa: E402  (the Ergun reference and lattice of the test)
-
-from bench import peers, process, report  # noqa: E402
-from bench.process import RunError  # noqa: E402
 
 # ----------------------------------------------------------------------------
 # running a command: wall time and peak RSS of the process tree
@@ -176,7 +172,7 @@ ERGUN_BASE = dict(nx=4, model="centre", drag="GidaspowErgunWenYu", ranks=1, U=0.
 
 def ergun_run(work: Path, tag: str, nx, model, drag, ranks, U) -> dict:
     from foamlib import FoamFieldFile
-    e = ergun_ref
+    e = ergun_bed
     case = copy_case("verification/ergunBed", work / tag)
     nz = 2 * nx
     set_entries(case / "system/blockMeshDict", {"L": e.L, "W": e.W, "nx": nx, "nz": nz})
@@ -215,7 +211,7 @@ def ergun_sweep(work: Path, quick: bool) -> list[dict]:
             "ranks": [dict(ranks=2)],
         }
     return sweep(ergun_run, work, "ergun", b, knobs,
-                 lambda p: ergun_ref.D * p["nx"] / ergun_ref.W)
+                 lambda p: ergun_bed.D * p["nx"] / ergun_bed.W)
 
 
 # ----------------------------------------------------------------------------
@@ -433,7 +429,7 @@ def bed_variables(nlat, layers, cell_d, spc, procs=(1, 1, 1)) -> dict:
     W, H, nx, nz = bed_geometry(nlat, layers, cell_d)
     return {"dt_dem": repr(BED_DT), "couple_every": str(spc), "rho_f": repr(BED_RHO_F),
             "nu_f": repr(BED_NU_F),
-            "g_mag": "9.81", "g_x": "0", "g_y": "0", "g_z": "-1",
+            "g_mag": repr(G), "g_x": "0", "g_y": "0", "g_z": "-1",
             "mesh_xmin": "0", "mesh_ymin": "0", "mesh_zmin": "0",
             "mesh_xmax": repr(W), "mesh_ymax": repr(W), "mesh_zmax": repr(H),
             "procs_x": str(procs[0]), "procs_y": str(procs[1]), "procs_z": str(procs[2]),

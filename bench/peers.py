@@ -21,7 +21,16 @@ from pathlib import Path
 
 import numpy as np
 
+from cfddem.closures import (
+    GIDASPOW_SWITCH,
+    G,
+    gidaspow_beta,
+    richardson_zaki_void_fraction,
+    richardson_zaki_wall_velocity,
+    rz_exponent_garside_al_dibouni,
+)
 from cfddem.fluidbed import buoyant_weight_per_area
+from cfddem.foamcase import project_env
 from cfddem.settling import terminal_velocity
 
 HEADER = """FoamFile
@@ -117,7 +126,7 @@ PIMPLE
 }
 relaxationFactors {}
 """)
-    _w(case, "constant/g", "dimensions [0 1 -2 0 0 0 0];\nvalue (0 0 -9.81);\n",
+    _w(case, "constant/g", f"dimensions [0 1 -2 0 0 0 0];\nvalue (0 0 {-G});\n",
        cls="uniformDimensionedVectorField")
     _w(case, "constant/transportProperties", f"""
 continuousPhase water;
@@ -216,7 +225,7 @@ def parcel_history(case: Path) -> tuple[np.ndarray, np.ndarray]:
 #: the fluidized bed of issue 9 (the same numbers as cases/verification/fluidizedBed)
 BED = dict(
     W=0.010, L=0.060, cell=0.002,            # column [m], cubic cells 5 x 5 x 30
-    U_in=0.03, rho_f=1000.0, nu=1e-6, g=9.81,  # water, upward superficial velocity
+    U_in=0.03, rho_f=1000.0, nu=1e-6, g=G,     # water, upward superficial velocity
     d=1e-3, rho_p=2500.0, spacing=1.05e-3, n_xy=9, n_layers=25, z0=0.5e-3,
     E=5e6, poisson=0.45, e=0.3, friction=0.5,  # Hertz, as our LIGGGHTS inputs
     dt=1e-4, resolution_steps=12,
@@ -224,7 +233,7 @@ BED = dict(
 
 
 def terminal_velocity_sn(d: float, rho_p: float, rho_f: float, nu: float,
-                         g: float = 9.81) -> tuple[float, float]:
+                         g: float = G) -> tuple[float, float]:
     """(u_t, Re_t) of a sphere settling with Schiller-Naumann drag (Schiller & Naumann
     1933): cfddem.settling.terminal_velocity, the reference of the settling checks."""
     u_t = terminal_velocity(d, rho_p, rho_f, nu, g)
@@ -232,7 +241,7 @@ def terminal_velocity_sn(d: float, rho_p: float, rho_f: float, nu: float,
 
 
 def bed_eps_richardson_zaki(d: float, rho_p: float, rho_f: float, nu: float, U: float,
-                            g: float = 9.81, *, D: float | None = None
+                            g: float = G, *, D: float | None = None
                             ) -> tuple[float, float, float]:
     """(eps, u_t, n): void fraction of a homogeneously fluidized bed at superficial
     velocity U by Richardson & Zaki (1954), U/u_t = eps^n, i.e.
@@ -248,30 +257,24 @@ def bed_eps_richardson_zaki(d: float, rho_p: float, rho_f: float, nu: float, U: 
     simulation whose drag closure knows no walls. 1 mm glass in water at 0.03 m/s:
     u_t = 0.146 m/s, Re_t = 146, n = 2.94, eps = 0.584."""
     u_t, re_t = terminal_velocity_sn(d, rho_p, rho_f, nu, g)
-    x = 0.1 * re_t ** 0.9
-    n = (5.1 + 2.7 * x) / (1.0 + x)
-    u_i = u_t * 10.0 ** (-d / D) if D else u_t
-    return (U / u_i) ** (1.0 / n), u_t, n
+    n = rz_exponent_garside_al_dibouni(re_t)
+    u_i = richardson_zaki_wall_velocity(u_t, d, D) if D else u_t
+    return richardson_zaki_void_fraction(U, u_i, n), u_t, n
 
 
 def bed_eps_drag_balance(d: float, rho_p: float, rho_f: float, nu: float, U: float,
-                         g: float = 9.81) -> float:
+                         g: float = G) -> float:
     """Void fraction at which the Gidaspow drag (Ergun for eps < 0.8, Wen-Yu above:
     DPMFoam's ErgunWenYuDrag and our GidaspowErgunWenYu) of a uniform bed at
     superficial velocity U carries its buoyant weight,
         n F_drag = (1 - eps)(rho_p - rho_f) g;
     Ergun branch: 150 (1-eps)^2 mu U/(eps^3 d^2) + 1.75 (1-eps) rho U^2/(eps^3 d).
     The closure's own equilibrium (R-Z is the experiment's). Bisection on eps."""
-    mu = rho_f * nu
 
     def resid(eps):
-        if eps < 0.8:
-            dpdz = (150 * (1 - eps) ** 2 * mu * U / (eps ** 3 * d ** 2)
-                    + 1.75 * (1 - eps) * rho_f * U ** 2 / (eps ** 3 * d))
-        else:
-            re = eps * rho_f * (U / eps) * d / mu
-            cd = 24.0 / re * (1 + 0.15 * re ** 0.687) if re < 1000 else 0.44
-            dpdz = 0.75 * cd * eps * (1 - eps) * rho_f * (U / eps) ** 2 / d * eps ** -2.65 / eps
+        # the bed's pressure gradient beta u/eps at interstitial slip u = U/eps
+        slip = U / eps
+        dpdz = gidaspow_beta(eps, slip, d, rho_f, nu, GIDASPOW_SWITCH) * slip / eps
         return dpdz - (1 - eps) * (rho_p - rho_f) * g
 
     lo, hi = 0.2, 0.999
@@ -282,7 +285,7 @@ def bed_eps_drag_balance(d: float, rho_p: float, rho_f: float, nu: float, U: flo
 
 
 def bed_dp_theory(n: int, d: float, rho_p: float, rho_f: float, W: float,
-                  g: float = 9.81) -> float:
+                  g: float = G) -> float:
     """Frictional pressure drop of a fully fluidized bed [Pa] in a W x W column: its
     buoyant weight per cross-section (cfddem.fluidbed, the reference of our case)."""
     return buoyant_weight_per_area(n, d, rho_p, rho_f, W * W, g)
@@ -529,15 +532,9 @@ cloudFunctions {{}}
 # ----------------------------------------------------------------------------
 # running DPMFoam: wall time and peak RSS as bench/bench.py's `timed` (wait4)
 
-ROOT = Path(__file__).resolve().parents[1]
-
 
 def _env() -> dict[str, str]:
     """The project environment (`. etc/bashrc`), as bench.py and the tests use."""
-    import sys
-    if str(ROOT / "tests") not in sys.path:
-        sys.path.insert(0, str(ROOT / "tests"))
-    from foamcase import project_env
     return project_env()
 
 

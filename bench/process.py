@@ -4,16 +4,11 @@ timeout the whole tree is killed (mpirun's ranks leave the process group)."""
 from __future__ import annotations
 
 import os
-import sys
+import subprocess
 import time
 from pathlib import Path
-import subprocess
 
-ROOT = Path(__file__).resolve().parents[1]
-if str(ROOT / "tests") not in sys.path:
-    sys.path.insert(0, str(ROOT / "tests"))
-
-from foamcase import kill_tree  # noqa: E402
+from cfddem.foamcase import kill_tree
 
 
 class RunError(RuntimeError):

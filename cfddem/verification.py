@@ -34,7 +34,8 @@ from typing import Callable, Sequence
 
 import numpy as np
 
-from .ergun import ergun_gradient, lattice_void_fraction
+from .closures import ergun_gradient
+from .ergun import lattice_void_fraction
 from .fluidbed import (bed_void_fraction, buoyant_weight_per_area, evaluate,
                        read_bed_height, read_inlet_pressure, richardson_zaki)
 from .lubrication import approach_speed

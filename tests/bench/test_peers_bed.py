@@ -4,16 +4,11 @@ from __future__ import annotations
 
 import json
 import math
-import sys
-from pathlib import Path
 
 import numpy as np
 import pytest
 
-PROJECT = Path(__file__).resolve().parents[2]
-sys.path.insert(0, str(PROJECT))
-
-from bench import peers  # noqa: E402
+from bench import peers
 
 GLASS = dict(d=1e-3, rho_p=2500.0, rho_f=1000.0, nu=1e-6)
 

@@ -1,17 +1,10 @@
-"""Fixtures of the geometry tests: the project on sys.path, OpenFOAM detection, a cache of
-built meshes (each geometry is meshed once per session)."""
+"""Fixtures of the geometry tests: OpenFOAM detection, a cache of built meshes (each geometry
+is meshed once per session)."""
 from __future__ import annotations
-
-import sys
-from pathlib import Path
 
 import pytest
 
-ROOT = Path(__file__).resolve().parents[2]
-if str(ROOT) not in sys.path:
-    sys.path.insert(0, str(ROOT))
-
-from meshes import foam  # noqa: E402
+from meshes import foam
 
 
 @pytest.fixture(scope="session")

@@ -14,7 +14,7 @@ import numpy as np
 import pytest
 from foamlib import FoamFieldFile
 
-from foamcase import copy_case, kill_tree, project_env, run, set_entry
+from cfddem.foamcase import copy_case, kill_tree, project_env, run, set_entry
 
 END, STEPS, EVERY = 0.02, 200, 20      # 200 coupling steps, a checkpoint every 20
 

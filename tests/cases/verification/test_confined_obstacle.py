@@ -17,7 +17,7 @@ import time
 
 import pytest
 
-from foamcase import copy_case, run
+from cfddem.foamcase import copy_case, run
 from cfddem.dragcoefficient import clift_grace_weber, confined_stokes_cd
 
 HS = confined_stokes_cd(0.1, 0.25)     # 455.48

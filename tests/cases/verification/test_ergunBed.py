@@ -11,14 +11,10 @@ import numpy as np
 import pytest
 from foamlib import FoamFieldFile
 
-from foamcase import copy_case, log_numbers, run, set_entry, set_entries
-from cfddem.ergun import ergun_gradient, lattice_void_fraction
+from cfddem.foamcase import copy_case, log_numbers, run, set_entry, set_entries
+from cfddem.closures import ergun_gradient
+from cfddem.ergun import D, EPS, L, N_LAT, N_LAYERS, NU, RHO, W
 
-D, RHO, NU = 1e-3, 10.0, 1.5e-4
-N_LAYERS, N_LAT = 16, 8                 # lattice: 16 layers of 8 x 8 spheres
-S = 0.98445e-3                          # lattice spacing: eps = 1 - pi d^3/(6 s^3)
-L, W = N_LAYERS * S, N_LAT * S
-EPS = lattice_void_fraction(D, S)
 TOL = 0.02
 
 # superficial velocity, void-fraction model, cells across, cells along, ranks

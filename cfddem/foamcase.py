@@ -1,6 +1,7 @@
-"""Helpers the tests use to run the real tools: the project environment,
-copies of case folders, dictionary edits (cfddem.caselayer, the project's one
-way), and the numbers libcoupling prints in its log."""
+"""The project's one process runner and case helper (tests, bench): the project environment
+(`. etc/bashrc`), a command run in it with its whole process tree killed on a timeout, copies
+of case folders, dictionary edits (cfddem.caselayer, the project's one way), and the numbers
+libcoupling prints in its log."""
 from __future__ import annotations
 
 import os
@@ -10,7 +11,7 @@ import signal
 import subprocess
 from pathlib import Path
 
-from cfddem import caselayer
+from . import caselayer
 
 PROJECT = Path(__file__).resolve().parents[1]
 CASES = PROJECT / "cases"
@@ -74,6 +75,7 @@ def descendants(pid: int) -> list[int]:
 
 
 def kill_tree(pid: int) -> None:
+    """Kill pid and every process below it (stopped first, then killed)."""
     procs = descendants(pid)
     for p in procs:                 # freeze first, so nothing moves on meanwhile
         try:
