@@ -15,7 +15,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from foamcase import PROJECT, project_env, run
+from cfddem.foamcase import PROJECT, project_env, run
 
 from cfddem import caselayer
 

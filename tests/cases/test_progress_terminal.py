@@ -10,7 +10,7 @@ import re
 
 import pytest
 
-from foamcase import copy_case, run, set_entry
+from cfddem.foamcase import copy_case, run, set_entry
 
 HMS = r"\d+:\d\d:\d\d"
 

@@ -15,7 +15,7 @@ import shutil
 
 import pytest
 
-from foamcase import CASES, run
+from cfddem.foamcase import CASES, run
 from cfddem.basalfriction import law
 
 

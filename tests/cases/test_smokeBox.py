@@ -9,7 +9,7 @@ import re
 
 import pytest
 
-from foamcase import copy_case, log_numbers, run
+from cfddem.foamcase import copy_case, log_numbers, run
 from vtkfiles import check_against_dumps
 
 

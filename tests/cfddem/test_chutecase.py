@@ -6,7 +6,7 @@ import shutil
 
 import pytest
 
-from foamcase import CASES
+from cfddem.foamcase import CASES
 
 from cfddem import caselayer, chutecase
 

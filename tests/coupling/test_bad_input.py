@@ -8,7 +8,7 @@ import shutil
 
 import pytest
 
-from foamcase import copy_case, remove_entry, run, set_entry
+from cfddem.foamcase import copy_case, remove_entry, run, set_entry
 
 CP = "constant/couplingProperties"
 

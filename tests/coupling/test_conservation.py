@@ -13,7 +13,7 @@ import numpy as np
 import pytest
 from foamlib import FoamFieldFile
 
-from foamcase import copy_case, log_numbers, run, set_entry, set_entries
+from cfddem.foamcase import copy_case, log_numbers, run, set_entry, set_entries
 
 D = 1e-3
 BOX = 0.01 * 0.01 * 0.02

@@ -12,7 +12,7 @@ from pathlib import Path
 
 import pytest
 
-from foamcase import copy_case, log_numbers, run, set_entry
+from cfddem.foamcase import copy_case, log_numbers, run, set_entry
 
 HARD = Path(__file__).resolve().parents[1] / "solvers" / "hardCases" / "column"
 CP = "constant/couplingProperties"

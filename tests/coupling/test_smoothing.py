@@ -25,7 +25,7 @@ import numpy as np
 import pytest
 from foamlib import FoamFieldFile
 
-from foamcase import copy_case, log_numbers, run, set_entry
+from cfddem.foamcase import copy_case, log_numbers, run, set_entry
 from cfddem.settling import schiller_naumann_ode
 
 CP = "constant/couplingProperties"

@@ -11,7 +11,7 @@ from pathlib import Path
 
 import pytest
 
-from foamcase import PROJECT
+from cfddem.foamcase import PROJECT
 
 
 @pytest.fixture

@@ -8,7 +8,7 @@ import shutil
 import subprocess
 import time
 
-from foamcase import PROJECT
+from cfddem.foamcase import PROJECT
 
 
 def _build_state() -> dict[str, int]:

@@ -16,7 +16,7 @@ import numpy as np
 import pytest
 from foamlib import FoamFieldFile
 
-from foamcase import log_numbers, run, set_entry, set_entries
+from cfddem.foamcase import log_numbers, run, set_entry, set_entries
 
 BASE = Path(__file__).resolve().parent / "hardCases" / "column"
 CP = "constant/couplingProperties"

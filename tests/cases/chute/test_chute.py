@@ -14,7 +14,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from foamcase import PROJECT, copy_case, run
+from cfddem.foamcase import PROJECT, copy_case, run
 
 from cfddem.dump import iter_dump
 from cfddem.tables import read_table

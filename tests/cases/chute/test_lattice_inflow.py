@@ -15,7 +15,7 @@ import numpy as np
 import pytest
 from foamlib import FoamFile
 
-from foamcase import copy_case, run
+from cfddem.foamcase import copy_case, run
 
 from cfddem.dump import iter_dump
 

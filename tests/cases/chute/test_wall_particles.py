@@ -12,7 +12,7 @@ import re
 import numpy as np
 import pytest
 
-from foamcase import copy_case, run
+from cfddem.foamcase import copy_case, run
 
 from cfddem.dump import iter_dump
 

@@ -9,7 +9,7 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from foamcase import copy_case, log_numbers, run, set_entry, set_entries
+from cfddem.foamcase import copy_case, log_numbers, run, set_entry, set_entries
 from cfddem.settling import schiller_naumann_ode
 
 # name, d [m], rho_p, rho_f, nu, column height H, end time, DEM dt, steps per coupling,

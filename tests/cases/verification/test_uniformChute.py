@@ -13,7 +13,7 @@ import shutil
 
 import pytest
 
-from foamcase import CASES, run
+from cfddem.foamcase import CASES, run
 
 
 @pytest.fixture(scope="module")

@@ -7,7 +7,7 @@ from __future__ import annotations
 
 import pytest
 
-from foamcase import copy_case, run
+from cfddem.foamcase import copy_case, run
 from cfddem import verification
 from cfddem.tables import read_table
 

@@ -7,7 +7,7 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from foamcase import copy_case, run, set_entry
+from cfddem.foamcase import copy_case, run, set_entry
 
 G = 9.81
 

@@ -11,7 +11,7 @@ from pathlib import Path
 
 import pytest
 
-from foamcase import run
+from cfddem.foamcase import run
 
 SCHEMES = {
     "corrected": "laplacianSchemes { default Gauss linear corrected; }\n",

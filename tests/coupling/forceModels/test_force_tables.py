@@ -9,7 +9,7 @@ import re
 
 import pytest
 
-from foamcase import run
+from cfddem.foamcase import run
 
 RHO, NU, D = 1000.0, 1e-6, 1e-3
 MU = RHO * NU

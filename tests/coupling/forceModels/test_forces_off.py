@@ -7,7 +7,7 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from foamcase import copy_case, run, set_entry
+from cfddem.foamcase import copy_case, run, set_entry
 
 # what libcoupling defines for this case (smokeBox: 1 x 1 x 2 cm box, serial)
 VARIABLES = {

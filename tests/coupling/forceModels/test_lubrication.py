@@ -8,7 +8,7 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from foamcase import copy_case, log_numbers, run, set_entry
+from cfddem.foamcase import copy_case, log_numbers, run, set_entry
 from cfddem.lubrication import approach_speed
 
 D, RHO_P, RHO_F, NU = 1e-3, 2500.0, 1000.0, 1e-5

@@ -9,7 +9,7 @@ import re
 
 import pytest
 
-from foamcase import run
+from cfddem.foamcase import run
 
 # set name, whether it has close pairs
 SETS = [("box", True), ("line", True), ("oneBin", True), ("far", True),
