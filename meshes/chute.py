@@ -3,8 +3,16 @@
 Chute coordinates, as in the paper: **z streamwise along the floor** (inlet at z = 0), **x across
 the width** (centred, x = 0 on the centreline), **y normal to the bed** (floor at y = 0). The
 channel is ``width`` (b_0) wide up to ``contraction_start``, narrows linearly over
-``contraction_length`` (L) to ``exit_ratio * width`` (b_c), and keeps that width to the outlet
-at z = ``length``. By default the contraction ends at the outlet.
+``contraction_length`` (L) to ``exit_ratio * width`` (b_c); what follows is ``exit``:
+
+* ``outlet``: nothing, the contraction ends at the outlet z = ``length`` (the default when
+  ``contraction_start`` is None);
+* ``straight``: a straight exit of width b_c from the contraction's end to the outlet (the
+  default when ``contraction_start`` puts the end upstream of the outlet);
+* ``wedges``: the converging walls are the slanted faces of a wedge on each side, whose blunt
+  back face (a wall normal to z, part of ``contractionWalls``) ends the contraction; past it the
+  channel is at the full width b_0 again, as in Vreman et al.'s set-up, the one the chute
+  paper's dry runs were validated against (two wedges at 0.30-0.50 m of its 0.70 m chute).
 
 The inclination phi is *not* built into the geometry: gravity is rotated instead,
 ``g = |g| (0, -cos phi, sin phi)`` (:meth:`Chute.gravity`). The mesh stays aligned with the bed,
@@ -38,6 +46,7 @@ class Chute(Sizing):
     contraction_length: float = 0.204  # L, streamwise length of the converging walls [m]
     exit_ratio: float = 0.38           # b_c / b_0
     contraction_start: float | None = None  # z where the walls start to converge; None: length - L
+    exit: str | None = None            # after the contraction: outlet | straight | wedges (above)
     gate_height: float | None = 0.011  # sluice-gate opening at the inlet; None: whole inlet open
     lid: bool = True                   # closed channel (lid wall) or open top (patch)
     inclination: float = 19.0          # phi, applied by rotating gravity [deg]
@@ -62,6 +71,7 @@ class Chute(Sizing):
         require(self.z_contraction_end <= self.length * (1 + 1e-12), "contraction_start",
                 f"contraction ends at z = {self.z_contraction_end:g} m, past the outlet "
                 f"(length {self.length:g} m)")
+        self._check_exit()
         if self.gate_height is not None:
             require_positive("gate_height", self.gate_height)
             require(self.gate_height <= self.height, "gate_height",
@@ -73,7 +83,45 @@ class Chute(Sizing):
         require(0.0 <= self.inclination < 90.0, "inclination",
                 f"must be in [0, 90) degrees, got {self.inclination!r}")
 
+    def _check_exit(self) -> None:
+        if self.exit is None:
+            return
+        require(isinstance(self.exit, str) and self.exit in EXITS, "exit",
+                f"must be one of {', '.join(EXITS)}, got {self.exit!r}")
+        downstream = self.length - self.z_contraction_end
+        if self.exit == "outlet":
+            require(downstream <= 1e-12 * self.length, "contraction_start",
+                    f"exit outlet ends the contraction at the outlet (contraction_start none or "
+                    f"length - L = {self.length - self.contraction_length:g} m), got "
+                    f"{self.contraction_start!r}: it ends {downstream:g} m upstream of it")
+        else:
+            require(self.contraction_start is not None, "contraction_start",
+                    f"exit {self.exit} needs a section downstream of the contraction: give "
+                    f"contraction_start (none ends the contraction at the outlet)")
+            require(downstream >= self.d_p, "contraction_start",
+                    f"exit {self.exit} needs a section downstream of the contraction at least "
+                    f"d_p = {self.d_p:g} m long; the contraction ends at z = "
+                    f"{self.z_contraction_end:g} m, the outlet is at {self.length:g} m")
+        if self.exit == "wedges":
+            back = 0.5 * (self.width - self.exit_width)
+            require(back >= self.d_p, "exit_ratio",
+                    f"exit wedges: each wedge's back face (b_0 - b_c)/2 = {back:g} m is "
+                    f"narrower than a particle (d_p = {self.d_p:g} m)")
+
     # ------------------------------------------------------------------ derived
+    @property
+    def exit_kind(self) -> str:
+        """What follows the contraction: ``outlet``, ``straight`` or ``wedges``."""
+        if self.exit is not None:
+            return self.exit
+        return "straight" if self.length - self.z_contraction_end > 1e-12 * self.length \
+            else "outlet"
+
+    @property
+    def side_walls_planar(self) -> bool:
+        """Whether every side wall lies on the planes x = +-b_0/2 (no narrower exit section)."""
+        return self.exit_kind != "straight"
+
     @property
     def exit_width(self) -> float:
         """b_c [m]."""
@@ -106,17 +154,25 @@ class Chute(Sizing):
 
     def half_width(self, z: np.ndarray) -> np.ndarray:
         """b(z)/2, the half width of the channel at streamwise positions z."""
+        z = np.asarray(z, dtype=float)
         z0, z1 = self.z_contraction_start, self.z_contraction_end
-        s = np.clip((np.asarray(z, dtype=float) - z0) / (z1 - z0), 0.0, 1.0)
-        return 0.5 * (self.width + s * (self.exit_width - self.width))
+        s = np.clip((z - z0) / (z1 - z0), 0.0, 1.0)
+        b = 0.5 * (self.width + s * (self.exit_width - self.width))
+        if self.exit_kind == "wedges":         # past the wedges' back faces: full width again
+            b = np.where(z > z1, 0.5 * self.width, b)
+        return b
 
     # ------------------------------------------------------------------ geometry
     def prism(self) -> Prism:
         """Floor plan in (u, v) = (z, x), extruded along y (axes ``zxy``)."""
-        stations = [0.0, self.z_contraction_start, self.z_contraction_end, self.length]
+        wedges = self.exit_kind == "wedges"
+        stations = [0.0, self.z_contraction_start, self.z_contraction_end]
+        if not wedges:
+            stations.append(self.length)
         z = np.array([s for i, s in enumerate(stations)
                       if i == 0 or s - stations[i - 1] > 1e-12 * self.length])
-        z[-1] = self.length
+        if not wedges:
+            z[-1] = self.length
         b = self.half_width(z)
         points = np.column_stack([np.repeat(z, 2), np.ravel(np.column_stack([-b, b]))])
         blocks, groups = [], {}
@@ -128,7 +184,12 @@ class Chute(Sizing):
             groups[frozenset((lo, hi))] = wall
             groups[frozenset((lo + 1, hi + 1))] = wall
         groups[frozenset((0, 1))] = "inlet"
-        groups[frozenset((len(points) - 2, len(points) - 1))] = "outlet"
+        if wedges:
+            points, more, extra = self._downstream_of_wedges(points)
+            blocks += more
+            groups.update(extra)
+        else:
+            groups[frozenset((len(points) - 2, len(points) - 1))] = "outlet"
         if self.has_gate:
             levels, layers = [0.0, self.gate_height, self.height], ["opening", "gate"]
         else:
@@ -143,6 +204,27 @@ class Chute(Sizing):
                          "contractionWalls": "wall"},
         )
 
+    def _downstream_of_wedges(self, points: np.ndarray):
+        """The full-width section past the wedges: three blocks across (beside each wedge's
+        back face, and behind the contraction's exit), so the mesh is conformal with the
+        contraction's last block; its last two points are the exit (z1, -+b_c/2)."""
+        z1, L = self.z_contraction_end, self.length
+        b0, bc = 0.5 * self.width, 0.5 * self.exit_width
+        c_lo, c_hi = len(points) - 2, len(points) - 1      # (z1, -b_c/2), (z1, +b_c/2)
+        n = len(points)
+        a, b = n, n + 1                                    # (z1, -+b_0/2): the back faces' outer ends
+        o0, o1, o2, o3 = n + 2, n + 3, n + 4, n + 5        # the outlet at -b0, -bc, +bc, +b0
+        new = np.array([[z1, -b0], [z1, b0], [L, -b0], [L, -bc], [L, bc], [L, b0]])
+        blocks = [Block((a, o0, o1, c_lo)), Block((c_lo, o1, o2, c_hi)), Block((c_hi, o2, o3, b))]
+        groups = {frozenset((a, o0)): "sideWalls", frozenset((b, o3)): "sideWalls",
+                  frozenset((a, c_lo)): "contractionWalls", frozenset((c_hi, b)): "contractionWalls",
+                  frozenset((o0, o1)): "outlet", frozenset((o1, o2)): "outlet",
+                  frozenset((o2, o3)): "outlet"}
+        return np.vstack([points, new]), blocks, groups
+
+
+#: what may follow the contraction (``exit``)
+EXITS = ("outlet", "straight", "wedges")
 
 #: the paper's boxes, and one that meshes in well under a second
 PRESETS: dict[str, dict[str, object]] = {

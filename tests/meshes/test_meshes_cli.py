@@ -37,6 +37,8 @@ def test_make_writes_the_case(openfoam, tmp_path):
 
 @pytest.mark.parametrize("args, message", [
     (["chute-small", "exit_ratio=1.2"], "exit_ratio: b_c/b_0 must be < 1"),
+    (["chute-small", "exit=wedges"], "contraction_start: exit wedges needs a section downstream"),
+    (["chute-small", "exit=nozzle", "contraction_start=0.02"], "exit: must be one of"),
     (["constriction", "opening=0.002"], "opening: w = 0.002 m is not larger than a particle"),
     (["chute", "lenght=1"], "lenght: unknown parameter"),
     (["hopper"], "unknown geometry 'hopper'"),

@@ -75,6 +75,38 @@ def test_particles_thrown_at_the_contraction_stay_in_the_fluid_mesh(built, tmp_p
     assert (~prism.contains(x, tol=1.02 * radius)).any(axis=0).all()
 
 
+def test_particles_thrown_at_the_wedges_blunt_ends_stay_in_the_fluid_mesh(built, tmp_path):
+    """Exit ``wedges``: the blunt back faces (contractionWalls.stl) and the full-width side walls
+    downstream of them stop beads thrown at them, from the STL of every wall."""
+    if shutil.which("liggghts") is None:
+        pytest.skip("liggghts not on PATH")
+    p, r, case = built("chute-wet", exit="wedges", contraction_start=0.07)
+    prism, d = p.prism(), p.d_p
+    z1, b0, bc = p.z_contraction_end, 0.5 * p.width, 0.5 * p.exit_width
+    xb = 0.5 * (b0 + bc)                               # mid-way across a back face
+    start = np.array([[xb, 0.3 * p.height, z1 + 1.5 * d], [-xb, 0.3 * p.height, z1 + 1.5 * d],
+                      [b0 - 1.5 * d, 0.3 * p.height, 0.5 * (z1 + p.length)]])
+    vel = [(0.0, 0.0, -0.5), (0.0, 0.0, -0.5), (0.5, 0.0, 0.0)]
+    lo, hi = prism.bounds()
+    text = LIGGGHTS_INPUT.format(
+        lo=lo - 5 * d, hi=hi + 5 * d, skin=0.5 * d, g=np.array(p.gravity()) / 9.81,
+        stl=r.stl["allWalls"], d=d,
+        atoms="\n".join(f"create_atoms 1 single {x} {y} {zz} units box" for x, y, zz in start),
+        velocities="\n".join(f"set atom {i + 1} vx {v[0]} vy {v[1]} vz {v[2]}"
+                             for i, v in enumerate(vel)))
+    (tmp_path / "in.drop").write_text(text)
+    proc = subprocess.run(["liggghts", "-in", "in.drop", "-log", "log.liggghts"], cwd=tmp_path,
+                          capture_output=True, text=True, timeout=120)
+    assert proc.returncode == 0, proc.stdout[-2000:]
+    x = np.stack(_read_dump(tmp_path / "dump.drop"))
+    assert x.shape[1] == 3
+    radius = 0.5 * d
+    assert prism.contains(x, tol=0.8 * radius).all()
+    assert (~prism.contains(x, tol=1.02 * radius)).any(axis=0).all()
+    # the beads thrown upstream bounced off the back faces, not off anything past them
+    assert (x[:, :2, 2] > z1).all()
+
+
 def _read_dump(path) -> list[np.ndarray]:
     frames, lines = [], path.read_text().splitlines()
     i = 0

@@ -17,10 +17,17 @@ def chute_exact(p) -> dict[str, float]:
     b0, bc, H, L = p.width, p.exit_ratio * p.width, p.height, p.contraction_length
     zs = p.length - L if p.contraction_start is None else p.contraction_start
     g = H if p.gate_height is None else p.gate_height
-    plan = b0 * zs + 0.5 * (b0 + bc) * L + bc * (p.length - zs - L)
-    out = {"volume": H * plan, "inlet": b0 * g, "outlet": bc * H, "floor": plan,
+    down = p.length - zs - L                       # the section downstream of the contraction
+    wedges = p.exit == "wedges"                    # full width b0 past the wedges, else b_c
+    b_down = b0 if wedges else bc
+    plan = b0 * zs + 0.5 * (b0 + bc) * L + b_down * down
+    converging = 2.0 * H * math.hypot(L, 0.5 * (b0 - bc))
+    out = {"volume": H * plan, "inlet": b0 * g, "outlet": b_down * H, "floor": plan,
            "lid" if p.lid else "top": plan,
-           "contractionWalls": 2.0 * H * math.hypot(L, 0.5 * (b0 - bc))}
+           # the wedges' blunt back faces, normal to z, belong to the contraction walls
+           "contractionWalls": converging + (H * (b0 - bc) if wedges else 0.0)}
+    if zs + down > 1e-9 * p.length:                # straight walls: upstream, downstream
+        out["sideWalls"] = 2.0 * H * (zs + down)
     if g < H:
         out["gate"] = b0 * (H - g)
     return out
@@ -47,6 +54,11 @@ GEOMETRIES = {
     "chute-open-exit": ("chute-small", dict(lid=False, gate_height=None, contraction_start=0.02),
                         chute_exact, CHUTE_OPEN, (2.0, 3.0)),
     "chute-wet": ("chute-wet", {}, chute_exact, CHUTE_CLOSED, (2.5, 4.0)),
+    "chute-wedges": ("chute-wet", dict(exit="wedges", contraction_start=0.07), chute_exact,
+                     CHUTE_CLOSED, (2.5, 4.0)),
+    "chute-open-wedges": ("chute-small", dict(lid=False, gate_height=None, exit="wedges",
+                                              contraction_start=0.02), chute_exact, CHUTE_OPEN,
+                          (2.0, 3.0)),
     "chute-dry": ("chute-dry", {}, chute_exact, CHUTE_CLOSED, (4.0, 6.0)),
     "constriction-2d": ("constriction-2d", {}, constriction_exact, CONDUIT_2D, (2.0, 2.5)),
     "constriction-step": ("constriction-small", dict(taper_angle=90.0), constriction_exact,
