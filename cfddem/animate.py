@@ -73,8 +73,12 @@ def chute_walls(par: dict) -> Walls:
     z0 = length - lc if z0 is None else float(z0)
     z1 = min(length, z0 + lc)
     bc = float(par["exit_ratio"]) * width
-    z = np.array([0.0, z0, z1, length])
-    b = 0.5 * np.array([width, width, bc, bc])
+    if par.get("exit") == "wedges":           # back at full width past the wedges' back faces
+        z = np.array([0.0, z0, z1, z1, length])
+        b = 0.5 * np.array([width, width, bc, width, width])
+    else:
+        z = np.array([0.0, z0, z1, length])
+        b = 0.5 * np.array([width, width, bc, bc])
     height = par.get("height")
     walls = Walls({"x": (-0.5 * width, 0.5 * width), "z": (0.0, length),
                    "y": (0.0, float(height) if height else float("nan"))}, "zx", source="chute")

@@ -96,6 +96,16 @@ def permeable_walls(case: Path, walls: Sequence[str]) -> bool:
 BOX_EXIT_RATIO = 0.999
 
 
+def fluid_box(mesh: Mapping[str, Any]) -> dict[str, Any]:
+    """The mesh entries of the permeable-walls fluid mesh: the box, with the contraction's
+    stations kept so the cells align with it; past wedges a straight exit of the box's near-full
+    width (a wedge's back face of (1 - BOX_EXIT_RATIO) b_0 / 2 would be a sliver of cells)."""
+    box = {**mesh, "exit_ratio": BOX_EXIT_RATIO}
+    if str(mesh.get("exit", "")).lower() == "wedges":
+        box["exit"] = "straight"
+    return box
+
+
 def _meshes(cmd: list[str], log: Path) -> None:
     print("  " + " ".join(cmd[1:]))
     proc = subprocess.run(cmd, capture_output=True, text=True)
@@ -115,7 +125,7 @@ def make_mesh(case: Path, mesh: Mapping[str, Any]) -> dict:
         # the fluid: the box (its STLs aside); the DEM's walls, wall particles and geometry:
         # the contraction, meshed in a scratch case whose fluid mesh is dropped
         import tempfile
-        _meshes([*make, *mesh_args({**mesh, "exit_ratio": BOX_EXIT_RATIO}), "--case", str(case),
+        _meshes([*make, *mesh_args(fluid_box(mesh)), "--case", str(case),
                  "--dem-dir", str(case / "dem/fluidBox")], log)
         with tempfile.TemporaryDirectory(prefix="chute-walls-") as tmp:
             _meshes([*make, *mesh_args(mesh), "--case", tmp, "--dem-dir",
@@ -134,10 +144,10 @@ def sync_geometry(case: Path, geo: Mapping[str, Any]) -> None:
     write_gravity(case, geo["gravity"])
     gate = par["gate_height"] if par["gate_height"] is not None else par["height"]
     # the side walls are the planes x = +-b0/2 unless a narrower exit section follows the
-    # contraction (then they are STL faces)
+    # contraction (then they are STL faces); past wedges the channel is at b0 again
     chute = Chute(**par)                          # the geometry's own derived positions
     end = chute.z_contraction_end
-    side_planar = 1 if end >= chute.length * (1 - 1e-12) else 0
+    side_planar = 1 if chute.side_walls_planar else 0
     values = {"dp": chute.d_p, "b0": chute.width, "hGate": gate,
               "chuteLength": chute.length, "sidePlanar": side_planar,
               "contractionStart": chute.z_contraction_start, "contractionEnd": end,

@@ -112,6 +112,16 @@ def test_chute_outline():
     assert list(left["x"]) == pytest.approx([-0.03, -0.03, -0.01251, -0.01251])
 
 
+def test_chute_outline_with_wedges():
+    """exit wedges: the outline steps back out to b_0/2 at the wedges' blunt ends."""
+    w = animate.chute_walls({"length": 0.32, "width": 0.06, "contraction_length": 0.204,
+                             "contraction_start": 0.07, "exit_ratio": 0.417, "exit": "wedges"})
+    right = w.solid[1]
+    assert list(right["z"]) == pytest.approx([0, 0.07, 0.274, 0.274, 0.32])
+    assert list(right["x"]) == pytest.approx([0.03, 0.03, 0.01251, 0.03, 0.03])
+    assert list(w.open[1]["x"]) == pytest.approx([-0.03, 0.03])      # the outlet: b_0 wide
+
+
 def test_constriction_walls():
     pytest.importorskip("meshes.constriction")
     w = animate.constriction_walls(dict(dimension=2, d_p=4e-3, width=0.06, opening=0.016,

@@ -40,13 +40,14 @@ def test_bad_switch_names_the_file_and_key(case):
         chutecase.wall_particle_args(case, {"d_p": 1e-3})
 
 
-@pytest.mark.parametrize("start, planar", [(None, 1), (0.05, 0)])
-def test_side_walls_are_planes_unless_a_narrow_exit_follows(case, start, planar):
+@pytest.mark.parametrize("start, exit, planar", [(None, None, 1), (0.05, None, 0),
+                                                 (0.05, "straight", 0), (0.05, "wedges", 1)])
+def test_side_walls_are_planes_unless_a_narrow_exit_follows(case, start, exit, planar):
     (case / "0").mkdir()
     geo = {"gravity": [0.0, -9.27, 3.19],
            "parameters": {"gate_height": 0.011, "height": 0.018, "d_p": 1e-3, "width": 0.06,
                           "length": 0.32, "contraction_length": 0.204, "exit_ratio": 0.417,
-                          "contraction_start": start}}
+                          "contraction_start": start, "exit": exit}}
     chutecase.sync_geometry(case, geo)
     var = caselayer.read(case / chutecase.COUPLING)["dem"]["variables"]
     assert var["sidePlanar"] == planar and var["b0"] == pytest.approx(0.06)
@@ -85,3 +86,34 @@ def test_permeable_walls_mesh_the_fluid_as_the_box(tmp_path):
     assert json.loads((c / "dem/fluidBox/geometry.json").read_text())["exact"]["volume"] \
         == pytest.approx(vol, rel=1e-9)
     assert vol > cut * 1.05
+
+
+def test_permeable_walls_with_wedges_mesh_the_box_and_wall_the_blunt_ends(tmp_path):
+    """exit wedges with permeableWalls 1: the fluid is the box (its exit straight at the box
+    ratio, no sliver of a back face), the DEM's geometry has the wedges, and wall particles sit
+    behind their blunt back faces (z just upstream of the contraction's end)."""
+    import json
+
+    import numpy as np
+    from meshes.foam import measure
+    c = tmp_path / "chuteSlurry"
+    for d in ("constant", "system"):
+        shutil.copytree(CASES / "chuteSlurry" / d, c / d)
+    caselayer.set_entries(c / chutecase.COUPLING, {"dem/variables/wallParticles": 1,
+                                                   "dem/variables/permeableWalls": 1})
+    mesh = {"length": 0.05, "width": 0.02, "height": 0.01, "contraction_length": 0.03,
+            "contraction_start": 0.01, "exit": "wedges", "exit_ratio": 0.5,
+            "gate_height": 0.006, "d_p": 1e-3}
+    geo = chutecase.make_mesh(c, mesh)
+    assert geo["parameters"]["exit"] == "wedges"
+    fluid = json.loads((c / "dem/fluidBox/geometry.json").read_text())["parameters"]
+    assert fluid["exit"] == "straight" and fluid["contraction_start"] == 0.01
+    assert measure(c).volume == pytest.approx(0.05 * 0.02 * 0.01,
+                                              rel=2 * (1 - chutecase.BOX_EXIT_RATIO))
+    lines = (c / "dem/mesh/walls.data").read_text().splitlines()
+    atoms = np.array([[float(v) for v in r.split()[4:7]]
+                      for r in lines[lines.index("Atoms") + 2:] if r.strip()])
+    d_w = 0.5e-3
+    blunt = atoms[np.isclose(atoms[:, 2], 0.04 - 0.5 * d_w)]
+    assert len(blunt) > 0 and (np.abs(blunt[:, 0]) > 0.005).all()   # between b_c/2 and b_0/2
+    assert np.abs(blunt[:, 0]).max() < 0.01
