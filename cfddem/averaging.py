@@ -34,6 +34,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+from .closures import G
 from .dump import Frame
 from .grid import Axes, Grid
 
@@ -147,7 +148,7 @@ def local_depth_alpha(fields: BinFields, threshold: float = 0.05, bed: float = 0
     return np.where(any_ok, g.lo[ax.depth] + top_idx * g.spacing[ax.depth] - bed, 0.0)
 
 
-def froude(u: np.ndarray, h: np.ndarray, g: float = 9.81, angle_deg: float = 0.0,
+def froude(u: np.ndarray, h: np.ndarray, g: float = G, angle_deg: float = 0.0,
            use_cos: bool = False) -> np.ndarray:
     """Local Froude number ``u / sqrt(g_eff h)``; ``g_eff = g cos(angle)`` if ``use_cos``."""
     geff = g * (np.cos(np.radians(angle_deg)) if use_cos else 1.0)
@@ -155,7 +156,7 @@ def froude(u: np.ndarray, h: np.ndarray, g: float = 9.81, angle_deg: float = 0.0
         return np.where(h > 0, np.asarray(u) / np.sqrt(geff * np.asarray(h)), np.nan)
 
 
-def cross_section(fields: BinFields, g: float = 9.81, angle_deg: float = 0.0,
+def cross_section(fields: BinFields, g: float = G, angle_deg: float = 0.0,
                   occupancy_min: float = 0.5, depth_method: str = "max",
                   alpha_threshold: float = 0.05, bed: float = 0.0) -> dict[str, np.ndarray]:
     """Cross-sectional (width and depth) averages along the stream axis.

@@ -7,7 +7,7 @@ References (pure functions):
   ``lambda = d/D`` (Haberman & Sayre 1958); :func:`haberman_sayre_moving` the one of a sphere
   moving along the axis of a tube of fluid at rest;
 - :func:`clift_grace_weber` — the standard drag curve of a sphere (Clift, Grace & Weber 1978,
-  Table 5.2), :func:`schiller_naumann` its simpler fit.
+  Table 5.2), :func:`schiller_naumann` its simpler fit (:mod:`cfddem.closures`).
 
 Measured forces:
 
@@ -36,6 +36,8 @@ from pathlib import Path
 from typing import Sequence
 
 import numpy as np
+
+from .closures import schiller_naumann_cd
 
 
 # --- references -------------------------------------------------------------------------------
@@ -80,11 +82,8 @@ def confined_stokes_cd(re: float, lam: float) -> float:
     return stokes_cd(re) * haberman_sayre_fixed(lam)
 
 
-def schiller_naumann(re: float) -> float:
-    """``Cd = 24/Re (1 + 0.15 Re^0.687)`` (Schiller & Naumann 1933), Re < 1000."""
-    if re <= 0:
-        raise ValueError(f"Re must be positive, got {re!r}")
-    return 24.0 / re * (1 + 0.15 * re**0.687)
+#: ``Cd = 24/Re (1 + 0.15 Re^0.687)`` (Schiller & Naumann 1933), Re < 1000
+schiller_naumann = schiller_naumann_cd
 
 
 def clift_grace_weber(re: float) -> float:

@@ -8,7 +8,7 @@
    spread uniformly over [0, H]), eps = 1 - N V_p / (A H), against Richardson & Zaki
    (1954), U / u_t = eps^n, with u_t the Schiller-Naumann terminal velocity and n from
    Khan & Richardson (1989): (4.8 - n) / (n - 2.4) = 0.043 Ar^0.57 (wall effects of the
-   column not included). Semi-empirical (scatter of a few percent in eps): it judges the
+   column not included; cfddem.closures.rz_exponent_khan_richardson). Semi-empirical (scatter of a few percent in eps): it judges the
    drag closure, not the solver."""
 from __future__ import annotations
 
@@ -17,7 +17,13 @@ from pathlib import Path
 
 import numpy as np
 
-from cfddem.settling import G, terminal_velocity
+from .closures import (
+    G,
+    archimedes_number,
+    richardson_zaki_void_fraction,
+    rz_exponent_khan_richardson,
+)
+from .settling import terminal_velocity
 
 
 def buoyant_weight_per_area(n: int, d: float, rho_p: float, rho_f: float, area: float,
@@ -28,12 +34,11 @@ def buoyant_weight_per_area(n: int, d: float, rho_p: float, rho_f: float, area: 
 
 def richardson_zaki(d: float, rho_p: float, rho_f: float, nu: float, U: float,
                     g: float = G) -> tuple[float, float, float]:
-    """(eps, u_t, n) of a homogeneous bed at superficial velocity U."""
-    ar = d**3 * (rho_p - rho_f) * g / (rho_f * nu**2)
-    k = 0.043 * ar**0.57
-    n = (4.8 + 2.4 * k) / (1 + k)
+    """(eps, u_t, n) of a homogeneous bed at superficial velocity U: Richardson-Zaki with
+    Khan & Richardson's exponent on the Archimedes number."""
+    n = rz_exponent_khan_richardson(archimedes_number(d, rho_p, rho_f, nu, g))
     ut = terminal_velocity(d, rho_p, rho_f, nu, g)
-    return (U / ut) ** (1 / n), ut, n
+    return richardson_zaki_void_fraction(U, ut, n), ut, n
 
 
 def bed_void_fraction(z_cm: np.ndarray, n: int, d: float, area: float) -> np.ndarray:

@@ -47,6 +47,7 @@ from typing import Sequence
 import numpy as np
 
 from .averaging import BinAverager, BinFields, cross_section
+from .closures import G
 from .coarse import CGProfile
 from .compare import error_norms
 from .dump import Frame, expand_paths, iter_frames
@@ -68,7 +69,7 @@ class ProfileConfig:
     bin_factor: float = 2.0                  # Delta x = Delta z = bin_factor * dp
     depth_spacing: float = 1e-3              # Delta y
     bed: float | None = 0.0                  # floor on the depth axis (chute: y = 0); None: lo
-    g: float = 9.81
+    g: float = G
     angle: float = 0.0                       # chute inclination phi [deg] (for Fr_gcos)
     t_start: float | None = None             # skip detection when given
     tau: float | None = None                 # averaging window (default: all steady frames)
@@ -421,7 +422,7 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--bed", type=_bed_arg, default=0.0, help="floor position on the depth axis "
                    "[m], from which the depth is measured (default: %(default)s, the chute "
                    "floor y = 0); 'box': the dump box's lower bound")
-    p.add_argument("--g", type=float, default=9.81)
+    p.add_argument("--g", type=float, default=G)
     p.add_argument("--angle", type=float, default=0.0, help="chute inclination [deg], for "
                    "Fr_gcos = u/sqrt(g cos(angle) h)")
     p.add_argument("--t-start", type=float, help="start of averaging [s] (skips detection)")

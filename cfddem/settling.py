@@ -8,13 +8,7 @@ import math
 
 import numpy as np
 
-G = 9.81
-
-
-def schiller_naumann_drag(v: float, d: float, rho_f: float, nu: float) -> float:
-    """Drag force on a sphere of diameter d at slip velocity v (same sign as v)."""
-    re = abs(v) * d / nu
-    return 3 * math.pi * rho_f * nu * d * (1 + 0.15 * re**0.687) * v
+from .closures import G, schiller_naumann_drag
 
 
 def terminal_velocity(d: float, rho_p: float, rho_f: float, nu: float, g: float = G) -> float:

@@ -76,7 +76,8 @@ from typing import Any, Callable, Mapping, Sequence
 
 import numpy as np
 
-G = 9.81
+from .closures import G
+
 DATA = Path(__file__).resolve().parent / "data"
 CONSTANTS = DATA / "shallowProperties"
 LAWS = ("none", "coulomb", "pouliquen")

@@ -33,6 +33,8 @@ from typing import Sequence
 
 import numpy as np
 
+from .closures import G
+
 
 def critical_ratio(fr: np.ndarray | float) -> np.ndarray | float:
     """``B_crit(F) = F (3/(2+F^2))^(3/2)``: smallest b_c/b_0 passed by smooth flow of Froude F."""
@@ -221,7 +223,7 @@ def main(argv: Sequence[str] | None = None) -> int:
     p.add_argument("--state", choices=["supercritical", "jump"], help="force a state in the "
                    "multiple-states range")
     p.add_argument("--h0", type=float, help="upstream depth [m]: write dimensional depth/u")
-    p.add_argument("--g", type=float, default=9.81)
+    p.add_argument("--g", type=float, default=G)
     p.add_argument("--angle", type=float, default=0.0, help="inclination [deg]")
     p.add_argument("--origin", type=float, help="stream position of the contraction start [m]: "
                    "adds a dimensional coordinate")

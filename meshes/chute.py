@@ -32,6 +32,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from cfddem.closures import G
+
 from .params import Sizing, require, require_finite, require_positive
 from .prism import Block, Prism
 
@@ -147,7 +149,7 @@ class Chute(Sizing):
         return math.degrees(math.atan2(0.5 * (self.width - self.exit_width),
                                        self.contraction_length))
 
-    def gravity(self, g: float = 9.81) -> tuple[float, float, float]:
+    def gravity(self, g: float = G) -> tuple[float, float, float]:
         """Gravity in chute coordinates: (0, -g cos phi, g sin phi)."""
         phi = math.radians(self.inclination)
         return (0.0, -g * math.cos(phi), g * math.sin(phi))

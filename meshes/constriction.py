@@ -29,6 +29,8 @@ from typing import ClassVar
 
 import numpy as np
 
+from cfddem.closures import G
+
 from .params import Sizing, require, require_finite, require_positive
 from .prism import Block, Prism
 
@@ -110,7 +112,7 @@ class Constriction(Sizing):
     def total_length(self) -> float:
         return self.downstream_length + self.taper_length + self.upstream_length
 
-    def gravity(self, g: float = 9.81) -> tuple[float, float, float]:
+    def gravity(self, g: float = G) -> tuple[float, float, float]:
         """Gravity for a vertical conduit, flow downwards: (0, -g, 0)."""
         return (0.0, -g, 0.0)
 

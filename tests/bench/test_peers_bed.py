@@ -9,6 +9,7 @@ import numpy as np
 import pytest
 
 from bench import peers
+from cfddem.closures import G, schiller_naumann_cd
 
 GLASS = dict(d=1e-3, rho_p=2500.0, rho_f=1000.0, nu=1e-6)
 
@@ -18,11 +19,11 @@ def test_terminal_velocity_schiller_naumann():
     u_t, re = peers.terminal_velocity_sn(**GLASS)
     assert u_t == pytest.approx(0.146, rel=0.02)
     assert re == pytest.approx(u_t * 1e-3 / 1e-6)
-    cd = 24 / re * (1 + 0.15 * re ** 0.687)
-    assert cd * re ** 2 == pytest.approx(4 / 3 * 9.81 * 1e-9 * 1500 / (1000 * 1e-12), rel=1e-9)
+    cd = schiller_naumann_cd(re)
+    assert cd * re ** 2 == pytest.approx(4 / 3 * G * 1e-9 * 1500 / (1000 * 1e-12), rel=1e-9)
     # Stokes limit: 10 um glass in water, u = g d^2 (rho_p - rho_f)/(18 mu)
     u_s, _ = peers.terminal_velocity_sn(1e-5, 2500.0, 1000.0, 1e-6)
-    assert u_s == pytest.approx(9.81 * 1e-10 * 1500 / 18e-3, rel=0.01)
+    assert u_s == pytest.approx(G * 1e-10 * 1500 / 18e-3, rel=0.01)
 
 
 def test_richardson_zaki():
@@ -43,7 +44,7 @@ def test_drag_balance_and_dp_theory():
     assert (4500 * (1 - eps) + 1575) / eps ** 3 == pytest.approx(14715, rel=1e-6)
     assert 0.6 < eps < 0.62
     dp = peers.bed_dp_theory(2025, 1e-3, 2500.0, 1000.0, 0.01)
-    assert dp == pytest.approx(2025 * math.pi / 6 * 1e-9 * 1500 * 9.81 / 1e-4)
+    assert dp == pytest.approx(2025 * math.pi / 6 * 1e-9 * 1500 * G / 1e-4)
     assert dp == pytest.approx(156.0, abs=0.1)
 
 

@@ -18,6 +18,7 @@ import pytest
 from cfddem.foamcase import PROJECT, project_env, run
 
 from cfddem import caselayer
+from cfddem.closures import G
 
 
 def _git(repo: Path, *args: str) -> str:
@@ -104,7 +105,7 @@ def test_chute_presets_leave_the_case_clean(tmp_path, scene):
         g = foam_value(case, "constant/g", "value")
         assert_same(g, geo["gravity"], f"{preset}: constant/g")
         phi = math.radians(float(mesh["inclination"]))
-        assert_same(g, [0, -9.81 * math.cos(phi), 9.81 * math.sin(phi)], f"{preset}: g")
+        assert_same(g, [0, -G * math.cos(phi), G * math.sin(phi)], f"{preset}: g")
         var = "dem/variables/"
         for key, want in [("dp", mesh["d_p"]), ("b0", mesh["width"]),
                           ("chuteLength", mesh["length"]), ("hGate", mesh["gate_height"]),

@@ -13,6 +13,7 @@ import numpy as np
 import pytest
 
 from cfddem.basalfriction import law, main
+from cfddem.closures import G
 from cfddem.shallow import friction_from_constants, load_constants
 
 TRUE = {"tan_delta1": 0.12, "tan_delta2": 0.40, "c": 0.6}
@@ -22,7 +23,7 @@ DP, AREA, N = 1e-3, 2.88e-4, 1500
 def write_run(folder, phi, H, t_end=2.0, dt=1e-4):
     """A fix ave/time file (step, t, u, <y>, count) every 0.01 s of the exact momentum balance,
     the layer depth H (<y> = H/2), starting at 0.05 m/s."""
-    g, c, s = 9.81, math.cos(math.radians(phi)), math.sin(math.radians(phi))
+    g, c, s = G, math.cos(math.radians(phi)), math.sin(math.radians(phi))
     u, t, rows, nxt = 0.05, 0.0, [], 0.0
     while t <= t_end + 1e-12:
         if t >= nxt - 1e-12:
@@ -96,6 +97,6 @@ def test_samples_are_the_momentum_balance(tmp_path):
     a, phi = 0.3, 20.0
     series = np.column_stack([t, 0.1 + a * t, np.full_like(t, 0.002), np.full_like(t, 100)])
     s = samples(phi, series, DP, 0.0, 0.3, 0.1, 0.02, AREA)
-    expected = math.tan(math.radians(phi)) - a / (9.81 * math.cos(math.radians(phi)))
+    expected = math.tan(math.radians(phi)) - a / (G * math.cos(math.radians(phi)))
     np.testing.assert_allclose(s[:, 4], expected, rtol=1e-9)
     np.testing.assert_allclose(s[:, 2], 0.004, rtol=1e-12)

@@ -8,6 +8,7 @@ import numpy as np
 import pytest
 
 from cfddem import chuteresults
+from cfddem.closures import G
 from cfddem.tables import read_table, write_table
 
 
@@ -18,7 +19,7 @@ def _case(root, name, fr_in, fr_out, paper):
     xl = (z - z0) / L
     fr = np.where(xl < 0, fr_in, fr_in + (fr_out - fr_in) * np.clip(xl, 0, 1))
     cols = {"z": z, "alpha": np.full_like(z, 0.4), "depth": np.full_like(z, 4e-3),
-            "u": fr * np.sqrt(9.81 * 4e-3), "Fr": fr, "x/L": xl}
+            "u": fr * np.sqrt(G * 4e-3), "Fr": fr, "x/L": xl}
     write_table(case / "post/profiles.csv", cols,
                 {"contraction_start": z0, "contraction_end": z0 + L})
     (case / "post/summary.json").write_text(json.dumps({"t_steady": 1.0}))

@@ -4,6 +4,7 @@ import numpy as np
 import pytest
 
 from pp_synth import lattice, make_frame, uniform_box
+from cfddem.closures import G
 from cfddem.averaging import BinAverager, cross_section, froude
 from cfddem.grid import Axes, Grid
 
@@ -149,8 +150,8 @@ FROUDE = [
     (1.0, 0.1, 10.0, 0.0, False, 1.0),
     (0.5, 0.00625, 10.0, 0.0, False, 2.0),
     (0.5, 0.00625, 10.0, 60.0, True, 2.0 * np.sqrt(2.0)),
-    (0.17, 0.008, 9.81, 19.0, False, 0.17 / np.sqrt(9.81 * 0.008)),
-    (0.17, 0.008, 9.81, 19.0, True, 0.17 / np.sqrt(9.81 * np.cos(np.radians(19)) * 0.008)),
+    (0.17, 0.008, G, 19.0, False, 0.17 / np.sqrt(G * 0.008)),
+    (0.17, 0.008, G, 19.0, True, 0.17 / np.sqrt(G * np.cos(np.radians(19)) * 0.008)),
 ]
 
 

@@ -10,6 +10,7 @@ import pytest
 
 from pp_synth import make_frame
 from cfddem import profiles as P
+from cfddem.closures import G
 from cfddem.dump import write_dump
 from cfddem.tables import read_table
 
@@ -55,7 +56,7 @@ def test_profiles_of_a_steady_layer(chute_dump):
     assert np.nanmean(pr["alpha"][inner]) == pytest.approx(ALPHA * (H / np.nanmean(pr["depth"])),
                                                            rel=0.03)
     np.testing.assert_allclose(pr["u"][inner], U, rtol=1e-9)
-    fr = U / np.sqrt(9.81 * pr["depth"][inner])
+    fr = U / np.sqrt(G * pr["depth"][inner])
     np.testing.assert_allclose(pr["Fr"][inner], fr, rtol=1e-9)
     np.testing.assert_allclose(pr["Fr_gcos"][inner], fr / np.sqrt(np.cos(np.radians(19))),
                                rtol=1e-9)
@@ -82,7 +83,7 @@ def test_command_writes_csv_and_png(chute_dump, tmp_path):
     ts, _ = read_table(out / "timeseries.csv")
     assert ts["count"].size == NFRAMES
     s = json.loads((out / "summary.json").read_text())
-    assert s["Fr_first"] == pytest.approx(U / np.sqrt(9.81 * H), rel=0.1)
+    assert s["Fr_first"] == pytest.approx(U / np.sqrt(G * H), rel=0.1)
     assert (out / "cg_vs_bin.csv").read_text().count("\n") == 5
     z = np.load(out / "fields.npz")
     assert z["alpha"].shape == (5, 20, 50)

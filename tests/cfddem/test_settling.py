@@ -4,6 +4,7 @@ import math
 import numpy as np
 import pytest
 
+from cfddem.closures import G
 from cfddem.settling import schiller_naumann_ode, settling_errors
 
 
@@ -17,7 +18,7 @@ def test_stokes_limit():
     # tiny sphere: Re -> 0, u_t = (rho_p - rho_f) g d^2 / (18 mu), v = u_t (1 - exp(-t/tau))
     d, rp, rf, nu = 1e-5, 2500.0, 1000.0, 1e-6
     t, v, ut = schiller_naumann_ode(d, rp, rf, nu, 1e-4, n=2000)
-    stokes = (rp - rf) * 9.81 * d**2 / (18 * rf * nu)
+    stokes = (rp - rf) * G * d**2 / (18 * rf * nu)
     assert ut == pytest.approx(stokes, rel=3e-3)  # Re ~ 1e-3: SN correction ~ 1e-3
     tau = rp * d**2 / (18 * rf * nu)
     assert np.interp(tau, t, v) == pytest.approx(stokes * (1 - math.exp(-1)), rel=4e-3)

@@ -13,6 +13,7 @@ import numpy as np
 import pytest
 
 from cfddem import theory
+from cfddem.closures import G
 from cfddem.compare import read_reference
 from cfddem.shallow import (CONSTANTS, Channel, Friction, Model, classify, find_jumps,
                              friction_from_constants, gate_inflow, load_constants, main,
@@ -85,7 +86,7 @@ def test_pouliquen_law_inverts_the_flow_rule(h, fr, gamma):
 
 def test_pouliquen_implicit_friction_is_the_root():
     law = Friction("pouliquen")
-    gn, dt = 9.81 * math.cos(math.radians(19)), 2e-3
+    gn, dt = G * math.cos(math.radians(19)), 2e-3
     h = np.array([1e-3, 3e-3, 1e-2, 3e-2, 1e-2])
     qs = np.array([1e-3, 2e-3, 5e-3, 2e-2, 1e-6])
     x = law.implicit(qs, h, dt, gn)
@@ -335,7 +336,7 @@ def test_pouliquen_normal_depth():
     Fr = beta h/h_stop(phi), to 1e-4 mid-chute (the friction is implicit)."""
     law = Friction("pouliquen")
     phi, h_n = 25.0, 0.01
-    gn = 9.81 * math.cos(math.radians(phi))
+    gn = G * math.cos(math.radians(phi))
     q = law.beta * math.sqrt(gn) * h_n ** 2.5 / law.h_stop(phi)
     res = solve(Channel(2.0, 0.1, 1.0, 0.0, 2.0, phi), (1.3 * h_n, q), law, 200, "inflow")
     assert res.steady.converged
@@ -349,7 +350,7 @@ def test_side_wall_friction_normal_depth(wall_mu):
     mu(h, Fr) + mu_w h/b = tan(phi) at the flux q (root found here by bisection), to 1e-4."""
     law = Friction("pouliquen")
     phi, b, q = 25.0, 0.2, 2.0e-3
-    gn = 9.81 * math.cos(math.radians(phi))
+    gn = G * math.cos(math.radians(phi))
 
     def excess(h):
         return (float(law.coefficient(h, q / h / math.sqrt(gn * h))) + wall_mu * h / b

@@ -5,6 +5,7 @@ import math
 
 import pytest
 
+from cfddem.closures import G
 from meshes import Chute, Constriction, params
 from meshes.params import coerce
 
@@ -61,8 +62,8 @@ def test_presets_are_valid_and_follow_the_paper():
     assert dry.gate_height == 0.011 and dry.inclination == 19.0 and dry.d_p == 1e-3
     assert (wet.width, wet.height, wet.length) == (0.06, 0.018, 0.32)
     assert wet.exit_width == pytest.approx(0.025, rel=1e-3)
-    assert dry.gravity() == pytest.approx((0.0, -9.81 * math.cos(math.radians(19)),
-                                           9.81 * math.sin(math.radians(19))))
+    assert dry.gravity() == pytest.approx((0.0, -G * math.cos(math.radians(19)),
+                                           G * math.sin(math.radians(19))))
 
 
 def test_opening_ratio_is_the_sweep_parameter():

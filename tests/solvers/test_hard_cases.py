@@ -16,6 +16,7 @@ import numpy as np
 import pytest
 from foamlib import FoamFieldFile
 
+from cfddem.closures import G
 from cfddem.foamcase import log_numbers, run, set_entry, set_entries
 
 BASE = Path(__file__).resolve().parent / "hardCases" / "column"
@@ -24,7 +25,7 @@ FLOOR = 0.3
 MAX_CONTINUITY = 1e-8       # "sum local" of every step (measured: <= 1e-10)
 
 
-def u_mf(d, rho_p, rho_f, nu, eps=0.36, g=9.81):
+def u_mf(d, rho_p, rho_f, nu, eps=0.36, g=G):
     """Minimum fluidization (superficial) velocity from Ergun's balance at eps."""
     mu = nu * rho_f
     a = 1.75 * rho_f * (1 - eps) / (eps**3 * d)

@@ -7,9 +7,8 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
+from cfddem.closures import G
 from cfddem.foamcase import copy_case, run, set_entry
-
-G = 9.81
 
 # rho_p, rho_f, addedMass entries, C_a expected at eps ~ 1
 TABLE = [

@@ -9,6 +9,7 @@ import re
 
 import pytest
 
+from cfddem.closures import G
 from cfddem.foamcase import run
 
 RHO, NU, D = 1000.0, 1e-6, 1e-3
@@ -84,7 +85,7 @@ def test_force_model_reference(tmp_path, row):
         "Fnorm": beta / (3 * math.pi * MU * D),
         "beta": beta,
         "addedMass": added / (RHO * V),
-        "Fz": fz / (RHO * V * 9.81) / (0.3 if model == "addedMass" else 1.0),
+        "Fz": fz / (RHO * V * G) / (0.3 if model == "addedMass" else 1.0),
     }[what]
     assert value == pytest.approx(expected, rel=tol)
 
