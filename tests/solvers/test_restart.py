@@ -1,22 +1,24 @@
-"""A coupled run killed with SIGKILL at a random step and restarted with
+"""A coupled run killed with SIGKILL at a chosen step and restarted with
 `Allrun -restart` ends exactly where an uninterrupted run ends: bit-identical
 serial, and on 2 ranks too (measured: identical; the bound asserted there is
 1e-12 relative in case reductions reorder). A checkpoint cut off while
-writing (no completion marker) is skipped for the previous one."""
+writing (no completion marker) is skipped for the previous one.
+
+The run kills itself: the test's function object killAtStep (tests/solvers/apps)
+sends SIGKILL on every rank once the chosen step is complete, so the cut is at a
+seeded, reproducible step and no polling of the log races the solver."""
 from __future__ import annotations
 
 import random
-import signal
-import subprocess
-import time
 
 import numpy as np
 import pytest
 from foamlib import FoamFieldFile
 
-from cfddem.foamcase import copy_case, kill_tree, project_env, run, set_entry
+from cfddem.foamcase import copy_case, run, set_entry
 
-END, STEPS, EVERY = 0.02, 200, 20      # 200 coupling steps, a checkpoint every 20
+END, STEPS, EVERY, DT = 0.02, 200, 20, 1e-4   # 200 coupling steps, a checkpoint every 20
+SEED = 20261217
 
 
 def prepare(tmp_path, name):
@@ -28,19 +30,14 @@ def prepare(tmp_path, name):
 
 
 def run_and_kill(case, args, at_step):
-    """Start Allrun, SIGKILL its process group once the solver logged at_step steps."""
-    proc = subprocess.Popen(["./Allrun", *args], cwd=case, env=project_env(),
-                            stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL,
-                            start_new_session=True)
-    log = case / "log.vansDemFoam"
-    deadline = time.monotonic() + 300
-    while time.monotonic() < deadline and proc.poll() is None:
-        if log.is_file() and log.read_text(errors="replace").count("\nTime = ") >= at_step:
-            kill_tree(proc.pid)
-            break
-        time.sleep(0.005)
-    proc.wait()
-    return proc.returncode
+    """Run Allrun with the solver set to SIGKILL itself after time step at_step."""
+    control = case / "system/controlDict"
+    plain = control.read_text()
+    control.write_text(plain + "\nfunctions { kill { type killAtStep; libs (\"libkillAtStep.so\"); "
+                       f"step {at_step}; }} }}\n")
+    proc = run(["./Allrun", *args], cwd=case, check=False)
+    control.write_text(plain)
+    return proc
 
 
 def final_state(case):
@@ -59,10 +56,15 @@ def test_kill_and_restart_matches_uninterrupted(tmp_path, ranks):
     run(["./Allrun", *par], cwd=ref)
 
     case = prepare(tmp_path, "killed")
-    # leave the run time to be killed before its end (the log arrives in buffered chunks)
-    at = random.Random().randint(2 * EVERY + 5, STEPS - 60)
-    rc = run_and_kill(case, par, at)
-    assert rc == -signal.SIGKILL, f"the run was not killed (exit {rc}); raise STEPS"
+    # a seeded step between the third checkpoint and the end, not on a checkpoint
+    at = random.Random(SEED + ranks).choice(
+        [s for s in range(2 * EVERY + 5, STEPS - 10) if s % EVERY])
+    proc = run_and_kill(case, par, at)
+    log = (case / "log.vansDemFoam").read_text()
+    assert proc.returncode != 0 and "End\n" not in log, "the run was not killed"
+    assert log.count("\nTime = ") == at, "killed at another step than the chosen one"
+    done = sorted(float(p.stem) for p in (case / "dem/restart").glob("*.complete"))
+    assert done == [pytest.approx(k * EVERY * DT) for k in range(1, at // EVERY + 1)]
     # the checkpoint being written when killed would have no marker: make
     # the newest one look cut off, too, to exercise the fallback
     markers = sorted((case / "dem/restart").glob("*.complete"), key=lambda p: float(p.stem))

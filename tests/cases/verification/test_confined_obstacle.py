@@ -10,7 +10,9 @@ Grace & Weber 1978), whose large error at 4 cells per diameter is the measured o
 Each row: the run, the reference, the band its error against the reference must lie in (the
 measured error of README.md with a margin: the represented obstacle is a known, large
 under-estimate at these resolutions) and the value measured when the row was written (with a
-tolerance for platform round-off and solver-tolerance changes)."""
+tolerance for platform round-off and solver-tolerance changes). Both bands come from
+measured values: these rows are regression checks (marker `regression`); what the represented
+sphere's error against the reference is, is the README's measured result, not a verified bound."""
 from __future__ import annotations
 
 import time
@@ -33,6 +35,7 @@ TABLE = [
 ]
 
 
+@pytest.mark.regression
 @pytest.mark.parametrize("row", TABLE, ids=[f"{r[0]}-{r[1]}-{r[2]}" for r in TABLE])
 def test_confined_sphere_drag(tmp_path, row):
     regime, method, n, ref, (lo, hi), measured, tol = row

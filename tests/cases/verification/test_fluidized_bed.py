@@ -4,7 +4,8 @@ water, 0.03 m/s, about 4 U_mf), coupled, against physics nobody here wrote
 - the frictional pressure drop equals the buoyant weight of the bed per area (exact at
   steady fluidization, whatever the drag law), within TOL_DP;
 - the bed expansion against Richardson-Zaki (semi-empirical: it judges the drag closure),
-  within the tolerance of each row, measured;
+  within the tolerance of each row: a regression check (marker `regression`), the tolerance
+  set from the value measured when the row was written;
 - no particle is lost and the superficial inflow is the inlet velocity (the inlet's void
   fraction is fixedValue 1: a bed touching the inlet does not throttle it)."""
 from __future__ import annotations
@@ -29,24 +30,39 @@ TABLE = [
 ]
 
 
-@pytest.mark.parametrize("name,drag,ranks,tol_eps", TABLE, ids=[r[0] for r in TABLE])
-def test_fluidized_bed(tmp_path, name, drag, ranks, tol_eps):
-    case = copy_case("verification/fluidizedBed", tmp_path)
+@pytest.fixture(scope="module", params=TABLE, ids=[r[0] for r in TABLE])
+def bed(request, tmp_path_factory):
+    """One run of the bed per row, shared by the checks below."""
+    name, drag, ranks, tol_eps = request.param
+    case = copy_case("verification/fluidizedBed", tmp_path_factory.mktemp(name))
     set_entry(case, CP, "forceModels/drag", f"{{ type {drag}; }}")
     set_entry(case, "system/controlDict", "endTime", T_END)
     set_entry(case, "system/controlDict", "writeInterval", T_END)
     run(["./Allrun"] + (["parallel"] if ranks > 1 else []), cwd=case, timeout=600)
-
-    log = (case / "log.vansDemFoam").read_text()
-    assert set(log_numbers(log, "Coupling: particles")[1:]) == {BED["n"]}
     r = evaluate(case, t_from=T_FROM, **BED)
     print(f"{name}: dP_fr {r['dp_fr']:.2f} Pa vs {r['dp_theory']:.2f} Pa (error "
           f"{100 * r['dp_error']:.2f} %, standard error {r['dp_sem']:.2f} Pa); eps "
           f"{r['eps_bed']:.4f} vs Richardson-Zaki {r['eps_rz']:.4f} ({100 * r['eps_error']:.1f} %)")
-    assert r["dp_error"] < TOL_DP
-    assert r["eps_error"] < tol_eps
+    return name, case, r, tol_eps
 
+
+def test_pressure_drop_is_the_buoyant_weight(bed):
+    name, case, r, _ = bed
+    log = (case / "log.vansDemFoam").read_text()
+    assert set(log_numbers(log, "Coupling: particles")[1:]) == {BED["n"]}
+    assert r["dp_error"] < TOL_DP
+
+
+def test_inflow_is_the_inlet_velocity(bed):
+    name, case, r, _ = bed
     phi = np.asarray(FoamFieldFile(case / f"{T_END:g}" / "phi").boundary_field["inlet"]["value"])
     n_faces = 25                       # 5 x 5 inlet faces (reconstructPar may write "uniform")
     inflow = -(phi.sum() if phi.ndim else phi * n_faces)
     assert inflow == pytest.approx(BED["U"] * BED["width"] ** 2, rel=1e-9)
+
+
+@pytest.mark.regression
+def test_expansion_against_richardson_zaki(bed):
+    """Regression check: the tolerance of each row is the error measured when it was written."""
+    name, case, r, tol_eps = bed
+    assert r["eps_error"] < tol_eps, f"{name}: eps {r['eps_bed']:.4f}, R-Z {r['eps_rz']:.4f}"
