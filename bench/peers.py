@@ -343,8 +343,8 @@ boundary
     walls  {{ type wall;  faces ( (0 4 7 3) (2 6 5 1) (1 5 4 0) (3 7 6 2) ); }}
 );
 """)
-    fo = f"""    flux_inlet
-    {{
+    fo = """    flux_inlet
+    {
         type            surfaceFieldValue;
         libs            ("libfieldFunctionObjects.so");
         writeControl    timeStep;
@@ -355,7 +355,7 @@ boundary
         name            inlet;
         operation       sum;
         fields          (alphaPhi.water);
-    }}
+    }
 """ + "\n".join(f"""    p_{patch}
     {{
         type            surfaceFieldValue;
@@ -719,19 +719,19 @@ def measure_dpmfoam_bed(case: Path, t_end: float, n_layers: int, res: dict,
         "fluid side walls are slip; the inlet (bottom) is a wall-type patch with "
         "fixedValue U so pairCollision's wall model holds the bed on the distributor, "
         "as LIGGGHTS' zplane wall in our case; the top is an open outlet (particles escape)",
-        "contact: Hertz E = %g Pa, nu = %g, friction %g, damping alpha = %.3f chosen to "
-        "give LIGGGHTS' hertz damping for e = %g (hertz_alpha); OpenFOAM's tangential "
-        "damping is eta_T = eta_N (LIGGGHTS scales it with k_t), the same wall material"
-        % (b["E"], b["poisson"], b["friction"], hertz_alpha(b["e"]), b["e"]),
-        "collision sub-steps are adaptive (collisionResolutionSteps %d: the Hertz contact "
-        "time at twice the fastest particle's speed / %d); mean %.2f, max %d per fluid step "
-        "of %g s" % (b["resolution_steps"], b["resolution_steps"], sub_mean,
-                     int(subs.max()) if len(subs) else 0, b["dt"]),
+        f"contact: Hertz E = {b['E']:g} Pa, nu = {b['poisson']:g}, friction {b['friction']:g}, "
+        f"damping alpha = {hertz_alpha(b['e']):.3f} chosen to "
+        f"give LIGGGHTS' hertz damping for e = {b['e']:g} (hertz_alpha); OpenFOAM's tangential "
+        "damping is eta_T = eta_N (LIGGGHTS scales it with k_t), the same wall material",
+        f"collision sub-steps are adaptive (collisionResolutionSteps {b['resolution_steps']:d}: "
+        f"the Hertz contact time at twice the fastest particle's speed / {b['resolution_steps']:d}); "
+        f"mean {sub_mean:.2f}, max {int(subs.max()) if len(subs) else 0:d} per fluid step "
+        f"of {b['dt']:g} s",
         "drag ErgunWenYuDrag (Gidaspow, in DPMFoam's form: the particle feels no -V grad p, "
         "so the force is Gidaspow's beta V/(1-eps)/eps), pressureGradient (from the fluid's "
         "DU/Dt), gravity with buoyancy; void fraction per cell (parcel volume / cell "
-        "volume of the cell holding the centre, %.3g mm cells for %g mm spheres: no "
-        "smoothing in DPMFoam), alphaMax 0.99" % (b["cell"] * 1e3, d * 1e3),
+        f"volume of the cell holding the centre, {b['cell'] * 1e3:.3g} mm cells for {d * 1e3:g} mm "
+        "spheres: no smoothing in DPMFoam), alphaMax 0.99",
         "loop_s is OpenFOAM's ExecutionTime (CPU seconds of the process) at the last "
         "step, loop_wall_s the wall time from 'Starting time loop' in the log to the "
         "exit, process_s the wall time of the process including start-up; "
@@ -743,9 +743,9 @@ def measure_dpmfoam_bed(case: Path, t_end: float, n_layers: int, res: dict,
     eps0 = 1 - n * vp / (W * W * h0)
     if eps_bed < eps0 and dp_fr < 0.95 * dp_theory:
         notes.append(
-            "the bed did not fluidize: eps_bed %.3f below the initial lattice's %.3f, "
-            "dp_fr %.0f %% of the buoyant weight (the walls and distributor carry the rest)"
-            % (eps_bed, eps0, 100 * dp_fr / dp_theory))
+            f"the bed did not fluidize: eps_bed {eps_bed:.3f} below the initial lattice's "
+            f"{eps0:.3f}, dp_fr {100 * dp_fr / dp_theory:.0f} % of the buoyant weight (the walls "
+            "and distributor carry the rest)")
     if final["inside"] != n or (parcels and parcels[-1] != n):
         notes.append(f"{n - final['inside']} particles left the column")
     return dict(

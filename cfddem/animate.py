@@ -123,7 +123,7 @@ def case_walls(case: Path, box: np.ndarray | None) -> Walls | None:
                 return constriction_walls(par)
         except (ValueError, KeyError, TypeError, ImportError) as exc:
             # a partial or older geometry file: the box still shows where the particles live
-            warnings.warn(f"{path}: walls not drawn ({exc}); drawing the box")
+            warnings.warn(f"{path}: walls not drawn ({exc}); drawing the box", stacklevel=2)
     return None if box is None else box_walls(box)
 
 

@@ -162,8 +162,8 @@ def cross_section(fields: BinFields, g: float = G, angle_deg: float = 0.0,
     """Cross-sectional (width and depth) averages along the stream axis.
 
     Returns a dict of 1-D arrays over the stream cells: ``<stream axis name>`` (cell centres),
-    ``alpha``, ``area`` (flow area, m^2), ``alpha_cells`` (mean ``<alpha>`` of the cells below the local depth in flow
-    columns), ``depth``, ``width`` (flow width), ``u`` (streamwise ``[v]``), one entry per
+    ``alpha``, ``area`` (flow area, m^2), ``alpha_cells`` (mean ``<alpha>`` of the cells below the
+    local depth in flow columns), ``depth``, ``width`` (flow width), ``u`` (streamwise ``[v]``), one entry per
     averaged field, ``q`` (volume flux, m^3/s), ``Fr`` (with g) and ``Fr_gcos`` (with g cos phi).
     Stream positions without flow columns get NaN.
     """

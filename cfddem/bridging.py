@@ -30,9 +30,9 @@ from __future__ import annotations
 import argparse
 import heapq
 import sys
+from collections.abc import Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Sequence
 
 import numpy as np
 

@@ -32,8 +32,9 @@ from __future__ import annotations
 import argparse
 import subprocess
 import sys
+from collections.abc import Iterator, Mapping, Sequence
 from pathlib import Path
-from typing import Any, Iterator, Mapping, Sequence
+from typing import Any
 
 PROJECT = Path(__file__).resolve().parents[1]
 SUFFIX = ".preset"

@@ -33,12 +33,21 @@ import re
 import shutil
 import subprocess
 import sys
+from collections.abc import Mapping, Sequence
 from pathlib import Path
-from typing import Any, Mapping, Sequence
+from typing import Any
 
+from cfddem.caselayer import (
+    apply_preset,
+    clean,
+    preset_path,
+    read,
+    read_preset,
+    set_entries,
+    set_entry,
+    to_text,
+)
 from meshes.chute import Chute
-from cfddem.caselayer import (apply_preset, clean, preset_path, read, read_preset, set_entries,
-                               set_entry, to_text)
 
 PROJECT = Path(__file__).resolve().parents[1]
 COUPLING = "constant/couplingProperties"

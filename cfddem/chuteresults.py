@@ -23,8 +23,8 @@ import argparse
 import json
 import shutil
 import sys
+from collections.abc import Sequence
 from pathlib import Path
-from typing import Sequence
 
 import numpy as np
 
@@ -119,7 +119,7 @@ def main(argv: Sequence[str] | None = None) -> int:
         return 1
     a.out.mkdir(parents=True, exist_ok=True)
     rows = []
-    for label, case, prof, meta, summary in runs:
+    for label, case, prof, _meta, summary in runs:
         shutil.copyfile(case / "post/profiles.csv", a.out / f"{label}-profiles.csv")
         wt = float(walls[label]) if label in walls else None
         summary["provenance"] = provenance(case, wt)
@@ -146,21 +146,22 @@ def main(argv: Sequence[str] | None = None) -> int:
 
 
 def plots(runs, out: Path) -> None:
-    from .plots import _marks, _save, contraction_marks, label
     from matplotlib.figure import Figure
+
+    from .plots import _marks, _save, contraction_marks, label
 
     def panel_figure(quantities, name, title):
         fig = Figure(figsize=(6.5, 2.4 * len(quantities)))
         axes = [fig.add_subplot(len(quantities), 1, i + 1) for i in range(len(quantities))]
         for ax, q in zip(axes, quantities):
-            for lab, case, prof, meta, summary in runs:
+            for lab, _case, prof, _meta, _summary in runs:
                 scale = 1e3 if q == "depth" else 1.0
                 ax.plot(prof["z"], prof[q] * scale, label=lab)
             ylab = label(q).replace("[m]", "[mm]") if q == "depth" else label(q)
             ax.set_ylabel(ylab)
             _marks(ax, contraction_marks(runs[0][3], "z"), legend=(q == quantities[0]))
             if q == "Fr":
-                for k, (lab, case, prof, meta, summary) in enumerate(runs):
+                for k, (lab, case, _prof, meta, _summary) in enumerate(runs):
                     ref = paper_froude(case)
                     z0 = float(meta["contraction_start"])
                     z1 = float(meta["contraction_end"])

@@ -2,11 +2,11 @@
 
 A particle of volume ``V_i`` at ``r_i`` contributes ``V_i W(r - r_i)`` to the solid fraction,
 with the Gaussian ``W(r) = (2 pi w^2)^(-d/2) exp(-|r|^2 / (2 w^2))`` cut off at the radius
-``cutoff * w`` (default 3 w) and renormalised so that the truncated kernel integrates to one. Fields are evaluated at *points* (the bin centres, so the two
-methods can be compared cell by cell); they do not depend on where bin edges are placed and,
-time averaged, converge to the continuum field as ``w -> 0`` (given enough samples). Use
-``w >= Delta/2`` when the evaluation grid has spacing ``Delta`` so that integrals over the
-grid conserve the particle volume.
+``cutoff * w`` (default 3 w) and renormalised so that the truncated kernel integrates to one.
+Fields are evaluated at *points* (the bin centres, so the two methods can be compared cell by
+cell); they do not depend on where bin edges are placed and, time averaged, converge to the
+continuum field as ``w -> 0`` (given enough samples). Use ``w >= Delta/2`` when the evaluation
+grid has spacing ``Delta`` so that integrals over the grid conserve the particle volume.
 
 ``[phi]_cg = sum V_i phi_i W / sum V_i W`` (the same weighting as eq. 3).
 

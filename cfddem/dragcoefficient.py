@@ -32,13 +32,12 @@ import math
 import re
 import subprocess
 import sys
+from collections.abc import Sequence
 from pathlib import Path
-from typing import Sequence
 
 import numpy as np
 
 from .closures import schiller_naumann_cd
-
 
 # --- references -------------------------------------------------------------------------------
 
@@ -240,7 +239,7 @@ def momentum_balance(case: Path, time: str, wall: str = "pipeWall", axis: int = 
             continue
         S = face_area_vectors(points, faces[start:start + n])
 
-        def values(bf, width):
+        def values(bf, width, name=name, n=n):
             e = bf[name]
             v = np.asarray(e.get("value", np.zeros(width) if width > 1 else 0.0), float)
             return np.broadcast_to(v, (n, width) if width > 1 else (n,))

@@ -18,9 +18,9 @@ import io
 import itertools
 import re
 import warnings
+from collections.abc import Callable, Iterable, Iterator, Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Callable, Iterable, Iterator, Sequence
 
 import numpy as np
 
@@ -100,12 +100,12 @@ class Frame:
             return self["mass"]
         raise KeyError(f"{self.source}: no 'mass' column; give the particle density")
 
-    def subset(self, mask: np.ndarray) -> "Frame":
+    def subset(self, mask: np.ndarray) -> Frame:
         """The frame with only the rows where ``mask`` is true (same columns, box, time)."""
         return Frame(self.timestep, list(self.columns), self.data[np.asarray(mask, bool)],
                      self.box, self.time, self.source)
 
-    def of_types(self, types: Sequence[int] | None) -> "Frame":
+    def of_types(self, types: Sequence[int] | None) -> Frame:
         """Only the particles whose ``type`` column is one of ``types`` (None: all of them).
 
         A frame without a ``type`` column is returned whole (every particle counts).

@@ -8,8 +8,8 @@
    spread uniformly over [0, H]), eps = 1 - N V_p / (A H), against Richardson & Zaki
    (1954), U / u_t = eps^n, with u_t the Schiller-Naumann terminal velocity and n from
    Khan & Richardson (1989): (4.8 - n) / (n - 2.4) = 0.043 Ar^0.57 (wall effects of the
-   column not included; cfddem.closures.rz_exponent_khan_richardson). Semi-empirical (scatter of a few percent in eps): it judges the
-   drag closure, not the solver."""
+   column not included; cfddem.closures.rz_exponent_khan_richardson). Semi-empirical
+   (scatter of a few percent in eps): it judges the drag closure, not the solver."""
 from __future__ import annotations
 
 import math

@@ -10,8 +10,8 @@ the fluid velocity of the slurry chute) can be put next to the particle profiles
 
 from __future__ import annotations
 
+from collections.abc import Sequence
 from pathlib import Path
-from typing import Sequence
 
 import numpy as np
 

@@ -31,7 +31,7 @@ class Axes:
             raise ValueError(f"axes must be a permutation of x, y, z, got {self}")
 
     @classmethod
-    def from_names(cls, stream: str = "z", depth: str = "y", width: str | None = None) -> "Axes":
+    def from_names(cls, stream: str = "z", depth: str = "y", width: str | None = None) -> Axes:
         s, d = AXES.index(stream), AXES.index(depth)
         w = AXES.index(width) if width else 3 - s - d
         return cls(s, d, w)
@@ -55,7 +55,7 @@ class Grid:
     shape: tuple[int, int, int]
 
     @classmethod
-    def from_bounds(cls, lo, hi, spacing) -> "Grid":
+    def from_bounds(cls, lo, hi, spacing) -> Grid:
         """Cover ``[lo, hi]`` with cells of the given spacing (the last cell may stick out)."""
         lo = np.asarray(lo, float)
         hi = np.asarray(hi, float)
@@ -67,7 +67,7 @@ class Grid:
 
     @classmethod
     def paper(cls, lo, hi, dp: float, axes: Axes = Axes(), depth_spacing: float = 1e-3,
-              factor: float = 2.0) -> "Grid":
+              factor: float = 2.0) -> Grid:
         """The eq. (3) grid: ``factor*dp`` along stream and width, ``depth_spacing`` across depth."""
         h = [factor * dp] * 3
         h[axes.depth] = depth_spacing

@@ -163,7 +163,7 @@ def convert(case: str | Path = ".", dumps: str = DUMPS, vtk_dir: str | Path = VT
         steps = set(keep)
         with warnings.catch_warnings(record=True) as caught:
             warnings.simplefilter("always")
-            for fr in iter_dump(str(f), select=lambda k: k not in keep):
+            for fr in iter_dump(str(f), select=lambda k, keep=keep: k not in keep):
                 target = out / vtu_name(fr.timestep)
                 tmp = target.with_name(f".{target.stem}.tmp.vtu")
                 write_vtk(tmp, fr, binary=binary, vectors=True)

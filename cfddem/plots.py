@@ -13,8 +13,8 @@ Every axis label carries its unit in brackets (``-``: dimensionless; :func:`labe
 from __future__ import annotations
 
 import argparse
+from collections.abc import Mapping, Sequence
 from pathlib import Path
-from typing import Mapping, Sequence
 
 import matplotlib
 

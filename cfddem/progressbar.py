@@ -11,7 +11,8 @@ from __future__ import annotations
 import collections
 import math
 import time
-from typing import Callable, Iterable, Iterator, TextIO, TypeVar
+from collections.abc import Callable, Iterable, Iterator
+from typing import TextIO, TypeVar
 
 from .statusline import StatusLine
 
@@ -77,7 +78,7 @@ class ProgressBar:
     def close(self) -> None:
         self._line.close(self.text())
 
-    def __enter__(self) -> "ProgressBar":
+    def __enter__(self) -> ProgressBar:
         return self
 
     def __exit__(self, *exc) -> None:

@@ -70,9 +70,10 @@ import argparse
 import math
 import sys
 import time
+from collections.abc import Callable, Mapping, Sequence
 from dataclasses import asdict, dataclass, field
 from pathlib import Path
-from typing import Any, Callable, Mapping, Sequence
+from typing import Any
 
 import numpy as np
 
@@ -146,14 +147,14 @@ class Channel:
         return (self._integral(z_hi) - self._integral(z_lo)) / (np.asarray(z_hi) - z_lo)
 
     @classmethod
-    def from_chute(cls, chute: Any) -> "Channel":
+    def from_chute(cls, chute: Any) -> Channel:
         """From a :class:`meshes.chute.Chute` (its b_0, b_c/b_0, contraction and inclination)."""
         return cls(float(chute.length), float(chute.width), float(chute.exit_ratio),
                    float(chute.z_contraction_start), float(chute.contraction_length),
                    float(chute.inclination))
 
     @classmethod
-    def preset(cls, name: str) -> "Channel":
+    def preset(cls, name: str) -> Channel:
         """One of :data:`meshes.chute.PRESETS` (``chute-wet`` = the paper's Fig. 4 box)."""
         from meshes.chute import PRESETS, Chute
         if name not in PRESETS:
@@ -415,7 +416,7 @@ class Model:
                                                               wall[1:] * h[1:])
 
     # ------------------------------------------------------------------ state
-    def set_state(self, h: np.ndarray | float, u: np.ndarray | float = 0.0) -> "Model":
+    def set_state(self, h: np.ndarray | float, u: np.ndarray | float = 0.0) -> Model:
         h = np.broadcast_to(np.asarray(h, float), (self.n,)).copy()
         if np.any(h < 0) or not np.all(np.isfinite(h)):
             raise ValueError("depths must be finite and >= 0")
@@ -424,7 +425,7 @@ class Model:
         self.q[h <= self.h_dry] = 0.0
         return self
 
-    def initial(self, kind: str, h_fill: float | None = None) -> "Model":
+    def initial(self, kind: str, h_fill: float | None = None) -> Model:
         """``dry`` (empty chute), ``inflow`` (the gate state everywhere), ``filled`` (at rest at
         depth ``h_fill``, default the energy depth of critical flow of the inflow at the
         throat: the chute blocked, as before a jump forms)."""
@@ -682,7 +683,7 @@ class Model:
         cols = np.arange(n)
         for _ in range(iterations):
             J = np.zeros((2 * n, 2 * n))
-            for var, (base, s0) in enumerate(((h, hs), (q, qs))):
+            for var, (_base, s0) in enumerate(((h, hs), (q, qs))):
                 eps = 1e-7 * s0
                 for colour in range(5):
                     sel = cols[colour::5]
@@ -715,7 +716,7 @@ class Model:
         self.h, self.q = h, q
         return norm < tol, norm
 
-    def run(self, t_end: float, callback: Callable[["Model"], bool] | None = None) -> "Model":
+    def run(self, t_end: float, callback: Callable[[Model], bool] | None = None) -> Model:
         """Advance to ``t_end`` exactly (``callback`` after each step; True stops)."""
         while self.t < t_end * (1 - 1e-14):
             dt = min(self.time_step(), t_end - self.t)
@@ -725,7 +726,7 @@ class Model:
         return self
 
     def run_steady(self, tol: float = 1e-5, t_max: float | None = None, check_every: int = 25,
-                   stop: Callable[["Model"], str | None] | None = None,
+                   stop: Callable[[Model], str | None] | None = None,
                    polish_below: float | None = 0.1) -> Steady:
         """March to a steady state: stop when the residual -- the largest relative change of h
         and q per transit time L/max(|u|+c), over ``check_every`` steps -- is below ``tol``,
@@ -1094,7 +1095,8 @@ def main(argv: Sequence[str] | None = None) -> int:
             "contraction_start": ch.z_start, "length": ch.length, "h_gate": a.h_in,
             "u_in": a.u_in, "alpha_in": a.alpha_in, "alpha_bulk": alpha_bulk,
             "model_h_in": inflow[0], "model_q_in": inflow[1], "cells": a.cells,
-            "initial": a.initial, "lid": lid, "wall_mu": a.wall_mu, "constants": str(a.constants or CONSTANTS),
+            "initial": a.initial, "lid": lid, "wall_mu": a.wall_mu,
+            "constants": str(a.constants or CONSTANTS),
             "constants_status": str(const.get("status", ""))}
     for p in write_outputs(Path(a.out), results, ch, meta, phi, plot=not a.no_plot):
         print(p)

@@ -2,8 +2,8 @@
 
 Each run is a copy of the case (``cases/bridging``) with its treatment preset applied
 (``Allrun <treatment> <2d|3d> --presets-only``), the opening ratio, the LIGGGHTS seeds and the
-time limit set in its generated layer (``cfddem.caselayer``), then ``./Allrun``. While it runs, its flow record
-(``dem/out/flow.txt``: particles inserted, upstream, crossed at the opening plane, removed) is
+time limit set in its generated layer (``cfddem.caselayer``), then ``./Allrun``. While it runs, its
+flow record (``dem/out/flow.txt``: particles inserted, upstream, crossed at the opening plane, removed) is
 watched and the run is stopped early once it is decided:
 
 * **drained** -- all particles inserted and fewer than ``min_upstream`` left above the opening;
@@ -45,10 +45,10 @@ import signal
 import subprocess
 import sys
 import time
+from collections.abc import Sequence
 from concurrent.futures import ThreadPoolExecutor, as_completed
 from dataclasses import asdict, dataclass, field
 from pathlib import Path
-from typing import Sequence
 
 import numpy as np
 
@@ -181,8 +181,8 @@ def prepare(spec: RunSpec, case: Path, root: Path, env: dict[str, str]) -> Path:
     dest.parent.mkdir(parents=True, exist_ok=True)
     shutil.copytree(case, dest, ignore=_outputs)
     env = dict(env, PWD=str(dest))
-    sub = lambda cmd: subprocess.run(cmd, cwd=dest, env=env, check=True, capture_output=True,
-                                     text=True)
+    def sub(cmd):
+        return subprocess.run(cmd, cwd=dest, env=env, check=True, capture_output=True, text=True)
     sub(["./Allrun", spec.treatment, f"{spec.dimension}d", "--presets-only"])
     s1, s2, s3 = seeds_for(spec.seed)
     cp, cd = "constant/couplingProperties", "system/conduitProperties"
@@ -501,7 +501,7 @@ def run_sweep(specs: Sequence[RunSpec], out: Path, case: Path = DEFAULT_CASE, jo
     with ThreadPoolExecutor(max_workers=max(1, jobs)) as pool, \
             ProgressBar(len(specs), "sweep runs") as bar:
         futures = [pool.submit(execute, s, case, out, env, window, min_upstream) for s in specs]
-        for f in as_completed(futures):
+        for _ in as_completed(futures):
             bar.update()
         results = [f.result() for f in futures]
     summarise(results, out)

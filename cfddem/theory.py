@@ -27,9 +27,9 @@ Regimes for an upstream Froude number ``F`` and ratio ``B = b_c / b_0``:
 from __future__ import annotations
 
 import argparse
+from collections.abc import Sequence
 from dataclasses import dataclass
 from pathlib import Path
-from typing import Sequence
 
 import numpy as np
 

@@ -37,9 +37,10 @@ def make(p, case: Path, dem_dir: Path | None = None, stl_edge: float | None = No
     Writes ``<case>/constant/polyMesh`` and, in ``dem_dir`` (default ``<case>/dem/mesh``): the
     gmsh file ``fluid.msh``, one ASCII STL per patch ``<patch>.stl``, ``allWalls.stl`` (every
     patch a particle cannot cross, i.e. not of type ``patch``, in one solid), optionally
-    ``walls.data`` (fixed particles of diameter ``d_w`` behind ``wall_patches``, atom type ``wall_type`` of ``n_types``; with ``box_pad`` its box is the
-    domain's grown by that much, else the wall particles' own) and ``geometry.json`` (parameters, gravity, patches, exact and measured
-    volume and areas). ``stl_edge``: longest STL triangle edge (default 4 cells).
+    ``walls.data`` (fixed particles of diameter ``d_w`` behind ``wall_patches``, atom type
+    ``wall_type`` of ``n_types``; with ``box_pad`` its box is the domain's grown by that much, else
+    the wall particles' own) and ``geometry.json`` (parameters, gravity, patches, exact and
+    measured volume and areas). ``stl_edge``: longest STL triangle edge (default 4 cells).
     """
     case = Path(case).resolve()
     dem = Path(dem_dir).resolve() if dem_dir else case / "dem" / "mesh"

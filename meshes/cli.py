@@ -50,7 +50,7 @@ def parse(argv: list[str]) -> argparse.Namespace:
 
 
 def list_presets() -> None:
-    for name, (family, kw) in sorted(PRESETS.items()):
+    for name, (family, _kw) in sorted(PRESETS.items()):
         p = params(name)
         fields = ", ".join(f"{f.name}={getattr(p, f.name)!r}" for f in dataclasses.fields(p))
         print(f"{name} ({family}): {fields}")
@@ -99,7 +99,7 @@ def main(argv: list[str] | None = None) -> int:
         print(f"    {name:18s} {typ:9s} area {s['mesh']['patch_area'][name]:.6g} m2")
     print(f"  volume {s['mesh']['volume']:.9g} m3 (exact {s['exact']['volume']:.9g})")
     print(f"  gravity (m/s2) in mesh coordinates: ({' '.join(f'{g:.6g}' for g in s['gravity'])})")
-    for name, path in r.stl.items():
+    for path in r.stl.values():
         print(f"  wrote {path}")
     if r.wall_data:
         print(f"  wrote {r.wall_data}")

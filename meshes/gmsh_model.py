@@ -11,8 +11,8 @@ the cells form the physical volume ``fluid``.
 from __future__ import annotations
 
 import contextlib
+from collections.abc import Iterator
 from pathlib import Path
-from typing import Iterator
 
 import numpy as np
 

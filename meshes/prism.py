@@ -19,8 +19,8 @@ gmsh model (:mod:`meshes.gmsh_model`), the STL walls (:mod:`meshes.stl`), the wa
 from __future__ import annotations
 
 import math
+from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, field
-from typing import Mapping, Sequence
 
 import numpy as np
 

@@ -8,8 +8,8 @@ plane of the fluid mesh and the STL: the flow sees the same wall position either
 from __future__ import annotations
 
 import math
+from collections.abc import Iterable
 from pathlib import Path
-from typing import Iterable
 
 import numpy as np
 

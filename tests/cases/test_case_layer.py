@@ -15,10 +15,9 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from cfddem.foamcase import PROJECT, project_env, run
-
 from cfddem import caselayer
 from cfddem.closures import G
+from cfddem.foamcase import PROJECT, project_env, run
 
 
 def _git(repo: Path, *args: str) -> str:
@@ -77,7 +76,7 @@ def assert_preset_read(case: Path, blocks: dict) -> int:
 def assert_clean_after_allclean(case: Path) -> None:
     run(["./Allclean"], cwd=case)
     assert status(case) == ""
-    left = [l for l in status(case, ignored=True).splitlines() if l.endswith(caselayer.SUFFIX)]
+    left = [ln for ln in status(case, ignored=True).splitlines() if ln.endswith(caselayer.SUFFIX)]
     assert left == [], f"Allclean left generated files: {left}"
 
 

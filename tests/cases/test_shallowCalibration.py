@@ -15,8 +15,8 @@ import shutil
 
 import pytest
 
-from cfddem.foamcase import CASES, run
 from cfddem.basalfriction import law
+from cfddem.foamcase import CASES, run
 
 
 @pytest.fixture(scope="module")

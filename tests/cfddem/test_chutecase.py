@@ -6,9 +6,8 @@ import shutil
 
 import pytest
 
-from cfddem.foamcase import CASES
-
 from cfddem import caselayer, chutecase
+from cfddem.foamcase import CASES
 
 
 @pytest.fixture
@@ -68,6 +67,7 @@ def test_permeable_walls_mesh_the_fluid_as_the_box(tmp_path):
     """permeableWalls 1: the fluid mesh's volume is the whole box's (b_0 h l, to the box
     exit ratio), while the DEM's geometry and wall particles are the contraction's."""
     import json
+
     from meshes.foam import measure
     c = tmp_path / "chuteSlurry"
     for d in ("constant", "system"):
@@ -95,6 +95,7 @@ def test_permeable_walls_with_wedges_mesh_the_box_and_wall_the_blunt_ends(tmp_pa
     import json
 
     import numpy as np
+
     from meshes.foam import measure
     c = tmp_path / "chuteSlurry"
     for d in ("constant", "system"):

@@ -17,7 +17,8 @@ import pytest
 
 from cfddem.dump import Frame, write_dump
 from cfddem.particlevtk import convert
-from vtkfiles import check_against_dumps as _check, read_pvd, read_vtu
+from vtkfiles import check_against_dumps as _check
+from vtkfiles import read_pvd, read_vtu
 
 ROOT = Path(__file__).resolve().parents[2]
 DT = 2.5e-5

@@ -3,10 +3,10 @@
 import numpy as np
 import pytest
 
-from pp_synth import lattice, make_frame, uniform_box
-from cfddem.closures import G
 from cfddem.averaging import BinAverager, cross_section, froude
+from cfddem.closures import G
 from cfddem.grid import Axes, Grid
+from pp_synth import lattice, make_frame, uniform_box
 
 DP = 1e-3
 
@@ -111,7 +111,6 @@ def test_cross_section_alpha_and_flux_of_random_layer():
     n = int(alpha * size[0] * H * size[2] / vp)
     grid = Grid.paper((0, 0, 0), size, DP)
     acc = BinAverager(grid, diameter=DP)
-    tops = []
     for k in range(4):
         pos = uniform_box(rng, n, (0, DP / 2, 0), (size[0], H - DP / 2, size[2]))
         vel = np.column_stack([np.zeros(n), np.zeros(n), np.full(n, U)])

@@ -6,9 +6,9 @@ import json
 import numpy as np
 import pytest
 
-from pp_synth import make_frame
 from cfddem import bridging as B
 from cfddem.dump import write_dump
+from pp_synth import make_frame
 
 D = 2e-3                                  # particle diameter
 OPEN = (-0.005, 0.005)                    # opening in x; plane y = 0, flow towards -y

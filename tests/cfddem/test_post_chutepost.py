@@ -9,9 +9,9 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from pp_synth import steady_stream
 from cfddem.dump import write_dump
 from cfddem.tables import read_table
+from pp_synth import steady_stream
 
 ROOT = Path(__file__).resolve().parents[2]
 COUPLING = """FoamFile { version 2.0; format ascii; class dictionary; object couplingProperties; }

@@ -1,14 +1,15 @@
 """Gaussian coarse graining: exact kernel sums, uniform fields, convergence to binning."""
 
-import numpy as np
-import pytest
 from math import erf, sqrt
 
-from pp_synth import make_frame, uniform_box
+import numpy as np
+import pytest
+
 from cfddem.averaging import BinAverager, cross_section
 from cfddem.coarse import CGField, CGProfile, gaussian_stencil
 from cfddem.compare import error_norms
 from cfddem.grid import Grid
+from pp_synth import make_frame, uniform_box
 
 DP = 1e-3
 

@@ -8,8 +8,8 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from pp_synth import make_frame
 from cfddem.dump import DumpFormatError, expand_paths, iter_dump, iter_frames, write_dump, write_vtk
+from pp_synth import make_frame
 
 
 def frames(n_frames=3, n=50, seed=0):
@@ -38,7 +38,7 @@ def test_dump_round_trip(tmp_path, compress):
 
 
 def test_multi_file_glob_natural_order_and_select(tmp_path):
-    for k, fr in enumerate(frames(4)):
+    for _k, fr in enumerate(frames(4)):
         write_dump(tmp_path / f"dump{fr.timestep}.liggghts", [fr])
     files = expand_paths(str(tmp_path / "dump*.liggghts"))
     assert [Path(f).name for f in files] == ["dump0.liggghts", "dump100.liggghts",

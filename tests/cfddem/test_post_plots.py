@@ -6,12 +6,12 @@ import re
 import numpy as np
 import pytest
 
-from pp_synth import steady_stream
 from cfddem import compare as C
 from cfddem import plots as PL
 from cfddem import profiles as P
 from cfddem.dump import write_dump
 from cfddem.tables import read_table
+from pp_synth import steady_stream
 
 UNIT = re.compile(r"\[(m|mm|m/s|-|s|kg/s|m\$\^3\$/s|m\$\^2\$)\]$")
 Z0, LC = 0.04, 0.05                      # contraction start and length of the synthetic run

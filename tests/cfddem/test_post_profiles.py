@@ -8,11 +8,11 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from pp_synth import make_frame
 from cfddem import profiles as P
 from cfddem.closures import G
 from cfddem.dump import write_dump
 from cfddem.tables import read_table
+from pp_synth import make_frame
 
 DP, U, H, ALPHA, L, W = 1e-3, 0.5, 0.008, 0.25, 0.1, 0.01
 DT, EVERY, NFRAMES = 1e-4, 100, 50          # frames every 0.01 s, t = 0 .. 0.49 s

@@ -3,8 +3,16 @@
 import numpy as np
 import pytest
 
-from cfddem.theory import (critical_ratio, froude_after_jump, jump_depth_ratio, jump_position,
-                            jump_ratio_boundary, predict, profile, smooth_depth)
+from cfddem.theory import (
+    critical_ratio,
+    froude_after_jump,
+    jump_depth_ratio,
+    jump_position,
+    jump_ratio_boundary,
+    predict,
+    profile,
+    smooth_depth,
+)
 
 FR = [1.2, 1.5, 2.0, 2.5, 3.0, 5.0]
 
@@ -32,7 +40,8 @@ def test_regime_boundaries(fr):
 
 
 # (Fr, b_c/b_0, regime) for subcritical inflow
-SUB = [(0.5, 0.9, "subcritical"), (0.5, 0.5, "reservoir"), (0.9, 0.995, "subcritical"), (0.9, 0.99, "reservoir")]
+SUB = [(0.5, 0.9, "subcritical"), (0.5, 0.5, "reservoir"), (0.9, 0.995, "subcritical"),
+       (0.9, 0.99, "reservoir")]
 
 
 @pytest.mark.parametrize("fr,ratio,regime", SUB)

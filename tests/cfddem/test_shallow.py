@@ -15,9 +15,20 @@ import pytest
 from cfddem import theory
 from cfddem.closures import G
 from cfddem.compare import read_reference
-from cfddem.shallow import (CONSTANTS, Channel, Friction, Model, classify, find_jumps,
-                             friction_from_constants, gate_inflow, load_constants, main,
-                             profile_figure, solve)
+from cfddem.shallow import (
+    CONSTANTS,
+    Channel,
+    Friction,
+    Model,
+    classify,
+    find_jumps,
+    friction_from_constants,
+    gate_inflow,
+    load_constants,
+    main,
+    profile_figure,
+    solve,
+)
 
 # ------------------------------------------------------------------ helpers
 UP, L = 5.0, 10.0          # inviscid cases: straight part and contraction, in units of h0

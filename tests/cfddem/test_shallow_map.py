@@ -3,13 +3,22 @@ CSV/PNG, and DEM runs placed on it."""
 
 import math
 
-import numpy as np
 import pytest
 
 from cfddem import theory
-from cfddem.shallowmap import (Run, compute_map, main, map_figure, model_point,
-                                normalise_regime, place_runs, read_map, read_runs, to_gcos,
-                                write_map)
+from cfddem.shallowmap import (
+    Run,
+    compute_map,
+    main,
+    map_figure,
+    model_point,
+    normalise_regime,
+    place_runs,
+    read_map,
+    read_runs,
+    to_gcos,
+    write_map,
+)
 
 GRID_FR = [2.0, 4.0]
 GRID_B = [0.2, 0.6, 0.95]

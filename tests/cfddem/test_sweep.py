@@ -58,9 +58,9 @@ def test_quiet_window_of_exactly_the_window_confirms(tmp_path):
     """A jam whose quiet period spans exactly ``window`` in the dumps (frames 5 ms apart at
     dt = 2.5e-6: t = step*dt is not exact in binary) is confirmed; the early stop waits
     STOP_MARGIN past the window, so the dumps always hold the whole window."""
-    from pp_synth import make_frame
     from cfddem import bridging as B
     from cfddem.dump import write_dump
+    from pp_synth import make_frame
     d, dt, every = 4e-3, 2.5e-6, 2000
     arch = np.array([[-0.004, d / 2, 0], [0.0, d / 2, 0], [0.004, d / 2, 0]])   # spans +-4 mm
     faller = np.array([[0.0, 3 * d, 0]])

@@ -113,7 +113,7 @@ def _read_dump(path) -> list[np.ndarray]:
     while i < len(lines):
         if lines[i].startswith("ITEM: NUMBER OF ATOMS"):
             n = int(lines[i + 1])
-            rows = sorted((list(map(float, s.split())) for s in lines[i + 7:i + 7 + n]))
+            rows = sorted(list(map(float, s.split())) for s in lines[i + 7:i + 7 + n])
             frames.append(np.array([row[1:4] for row in rows]))
             i += 7 + n
         else:

@@ -44,7 +44,7 @@ def test_failed_step_is_reported_and_not_trusted(tmp_path):
             shutil.copy(stamp, copy / "build/stamps")
     env = dict(os.environ, PIP_INDEX_URL="http://127.0.0.1:9/simple", PIP_RETRIES="0",
                PIP_TIMEOUT="2", PIP_CONFIG_FILE="/dev/null")
-    for attempt in range(2):
+    for _attempt in range(2):
         proc = subprocess.run([copy / "bin/setup", "--no-build"], capture_output=True,
                               text=True, env=env, timeout=300)
         assert proc.returncode != 0

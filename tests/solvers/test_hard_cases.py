@@ -17,7 +17,7 @@ import pytest
 from foamlib import FoamFieldFile
 
 from cfddem.closures import G
-from cfddem.foamcase import log_numbers, run, set_entry, set_entries
+from cfddem.foamcase import log_numbers, run, set_entries, set_entry
 
 BASE = Path(__file__).resolve().parent / "hardCases" / "column"
 CP = "constant/couplingProperties"

@@ -42,8 +42,8 @@ def run_and_kill(case, args, at_step):
 
 def final_state(case):
     dump = (case / f"dem/out/dump.{int(round(END / 2e-6))}.liggghts").read_text().splitlines()
-    start = next(i for i, l in enumerate(dump) if l.startswith("ITEM: ATOMS")) + 1
-    atoms = np.array([[float(v) for v in l.split()] for l in dump[start:]])
+    start = next(i for i, ln in enumerate(dump) if ln.startswith("ITEM: ATOMS")) + 1
+    atoms = np.array([[float(v) for v in ln.split()] for ln in dump[start:]])
     atoms = atoms[np.argsort(atoms[:, 0])]
     U = np.asarray(FoamFieldFile(case / f"{END:g}/U").internal_field, float)
     return atoms, U

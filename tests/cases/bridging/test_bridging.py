@@ -11,7 +11,7 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from cfddem.sweep import RunSpec, read_flow, run_sweep
+from cfddem.sweep import RunSpec, run_sweep
 
 N_SEEDS = 2
 SMALL = [("constant/couplingProperties", "dem/variables/nParticles", "150")]

@@ -7,16 +7,14 @@ contraction."""
 from __future__ import annotations
 
 import json
-import math
 import re
 from pathlib import Path
 
 import numpy as np
 import pytest
 
-from cfddem.foamcase import PROJECT, copy_case, run
-
 from cfddem.dump import iter_dump
+from cfddem.foamcase import copy_case, run
 from cfddem.tables import read_table
 
 DT = 2.5e-5

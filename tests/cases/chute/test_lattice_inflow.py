@@ -15,9 +15,8 @@ import numpy as np
 import pytest
 from foamlib import FoamFile
 
-from cfddem.foamcase import copy_case, run
-
 from cfddem.dump import iter_dump
+from cfddem.foamcase import copy_case, run
 
 DT = 2.5e-5
 U_IN = 0.17

@@ -12,9 +12,8 @@ import re
 import numpy as np
 import pytest
 
-from cfddem.foamcase import copy_case, run
-
 from cfddem.dump import iter_dump
+from cfddem.foamcase import copy_case, run
 
 DT = 2.5e-5
 PRESET = """FoamFile { version 2.0; format ascii; class dictionary; object test; }

@@ -19,8 +19,8 @@ import time
 
 import pytest
 
-from cfddem.foamcase import copy_case, run
 from cfddem.dragcoefficient import clift_grace_weber, confined_stokes_cd
+from cfddem.foamcase import copy_case, run
 
 HS = confined_stokes_cd(0.1, 0.25)     # 455.48
 CGW = clift_grace_weber(400.0)         # 0.593, unbounded uniform flow

@@ -14,8 +14,8 @@ import numpy as np
 import pytest
 from foamlib import FoamFieldFile
 
-from cfddem.foamcase import copy_case, log_numbers, run, set_entry
 from cfddem.fluidbed import evaluate
+from cfddem.foamcase import copy_case, log_numbers, run, set_entry
 
 CP = "constant/couplingProperties"
 BED = dict(n=2025, d=1e-3, rho_p=2500.0, rho_f=1000.0, nu=1e-6, width=0.01, length=0.06,

@@ -7,8 +7,8 @@ from __future__ import annotations
 
 import pytest
 
-from cfddem.foamcase import copy_case, run
 from cfddem import verification
+from cfddem.foamcase import copy_case, run
 from cfddem.tables import read_table
 
 PNG = b"\x89PNG\r\n\x1a\n"

@@ -23,8 +23,8 @@ VARIABLES = {
 
 def read_dump(path):
     lines = path.read_text().splitlines()
-    start = lines.index(next(l for l in lines if l.startswith("ITEM: ATOMS"))) + 1
-    data = np.array([[float(v) for v in l.split()] for l in lines[start:]])
+    start = lines.index(next(ln for ln in lines if ln.startswith("ITEM: ATOMS"))) + 1
+    data = np.array([[float(v) for v in ln.split()] for ln in lines[start:]])
     return data[np.argsort(data[:, 0])]
 
 

@@ -11,7 +11,7 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from cfddem.foamcase import copy_case, run, set_entry, set_entries
+from cfddem.foamcase import copy_case, run, set_entries, set_entry
 
 D, RHO_P, RHO_F = 1e-3, 2500.0, 1000.0
 W, H, NX, NZ = 0.01, 0.04, 5, 20             # 2 mm cells
