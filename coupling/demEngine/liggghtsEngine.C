@@ -1,16 +1,24 @@
 #include "liggghtsEngine.H"
 #include "library.h"
 #include "liggghtsInternals.H"
+#include "particlePositions.H"
+#include "library_cfd_coupling.h"
 #include <cstdlib>
 #include <fstream>
 #include <deque>
 
 namespace
 {
+    // Relative difference of LIGGGHTS's time step from dem.timeStep taken
+    // for round-off of the printed value
+    constexpr double timeStepTolerance = 1e-12;
+
     // LIGGGHTS reports an input error by MPI_Finalize + exit(1): the only
     // trace is in its screen file. An exit handler prints that file's tail.
     bool insideDem = false;
     std::string screenFileName;
+    //- The dem.variables given as words, named when LIGGGHTS stops
+    std::string wordVariables;
 
     void reportDemExit()
     {
@@ -37,7 +45,35 @@ namespace
             "\n--> FOAM FATAL ERROR: LIGGGHTS stopped the run. Last lines of %s:\n",
             screenFileName.c_str()
         );
-        for (const auto& l : tail) std::fprintf(stderr, "    %s\n", l.c_str());
+        bool stiffness = false;
+        for (const auto& l : tail)
+        {
+            std::fprintf(stderr, "    %s\n", l.c_str());
+            stiffness = stiffness
+             || l.find("soft_particles") != std::string::npos
+             || l.find("hard_particles") != std::string::npos;
+        }
+        if (stiffness)
+        {
+            std::fprintf
+            (
+                stderr,
+                "    A Young's modulus outside LIGGGHTS' range [5e6, 1e9] Pa: libcoupling"
+                " gives 'soft_particles yes' / 'hard_particles yes' itself for a"
+                " value in constant/couplingProperties dem/variables whose key starts"
+                " with youngsModulus; a value typed in the LIGGGHTS input is not seen:"
+                " move it there.\n"
+            );
+        }
+        if (!wordVariables.empty())
+        {
+            std::fprintf
+            (
+                stderr,
+                "    dem/variables given as words (constant/couplingProperties): %s\n",
+                wordVariables.c_str()
+            );
+        }
         std::fflush(stderr);
     }
 }
@@ -112,6 +148,15 @@ Foam::liggghtsEngine::liggghtsEngine
     std::atexit(reportDemExit);
     insideDem = false;
     defineVariables(control, mesh);
+
+    // Particles from a file (dem.positionsFile), added after the input
+    autoPtr<particlePositions> positions;
+    if (control.demDict().found("positionsFile") && !restarted())
+    {
+        positions.reset(new particlePositions(control.demDict(), runTime, mesh.bounds()));
+    }
+    // the input creates its own particles only without a file
+    command("variable nPositions equal " + std::to_string(positions ? positions->size() : 0));
     Info<< "DEM: reading LIGGGHTS input " << inputFile_
         << " (screen output in " << screenFile_ << ")" << endl;
     insideDem = true;
@@ -125,11 +170,27 @@ Foam::liggghtsEngine::liggghtsEngine
             << " simulation box (create_box, or read_restart ${restartFile}"
             << " on a restart): is it empty?" << exit(FatalIOError);
     }
+    if (positions)
+    {
+        const label before = nGlobal();
+        const fileName data(runTime.globalPath()/"dem/out/positions.data");
+        positions->writeData(data, liggghts_get_maxtag(lmp_) + 1);
+        command("read_data " + data + " add");
+        if (nGlobal() - before != positions->size())
+        {
+            FatalIOErrorInFunction(control.demDict())
+                << "positionsFile " << positions->file() << ": LIGGGHTS added "
+                << nGlobal() - before << " of its " << positions->size()
+                << " particles (" << data << ")" << exit(FatalIOError);
+        }
+        Info<< "DEM: " << positions->size() << " particles from "
+            << positions->file() << endl;
+    }
     readPeriodic(control.demDict());
 
     // One source for the time step: the input must use ${dt_dem}
     const double dt = *static_cast<double*>(lammps_extract_global(lmp_, const_cast<char*>("dt")));
-    if (mag(dt - control.demTimeStep()) > 1e-12*control.demTimeStep())
+    if (mag(dt - control.demTimeStep()) > timeStepTolerance*control.demTimeStep())
     {
         FatalIOErrorInFunction(control.demDict())
             << "timeStep " << control.demTimeStep() << " differs from the"
@@ -293,9 +354,54 @@ void Foam::liggghtsEngine::defineVariables
     const dictionary* varsPtr = control.demDict().findDict("variables");
     if (varsPtr)
     {
+        scalar eMin = GREAT, eMax = -GREAT;
         for (const entry& e : *varsPtr)
         {
-            define(e.keyword(), varsPtr->get<scalar>(e.keyword()));
+            const word& key = e.keyword();
+            const ITstream* is = e.isStream() ? &e.stream() : nullptr;
+            if (is && is->size() == 1 && (*is)[0].isNumber())
+            {
+                const scalar value = (*is)[0].number();
+                define(key, value);
+                if (key.compare(0, 13, "youngsModulus") == 0)
+                {
+                    eMin = min(eMin, value);
+                    eMax = max(eMax, value);
+                }
+                continue;
+            }
+            // a word or a quoted string: a LIGGGHTS string variable (a file name)
+            if (is && is->size() == 1 && (*is)[0].isStringType())
+            {
+                const std::string value =
+                    (*is)[0].isWord() ? std::string((*is)[0].wordToken())
+                                      : std::string((*is)[0].stringToken());
+                if (!value.empty() && value.find_first_of("\"\n\r") == std::string::npos)
+                {
+                    command("variable " + key + " string \"" + value + "\"");
+                    wordVariables += (wordVariables.empty() ? "" : ", ") + key + " = " + value;
+                    continue;
+                }
+            }
+            FatalIOErrorInFunction(*varsPtr)
+                << "dem/variables/" << key << ": a LIGGGHTS variable is one number"
+                << " or one word or quoted string (a file name) without '\"',"
+                << " (quote a file name with '/': \"dir/file\"), not "
+                << (is ? Foam::name(is->size()) + " tokens" : word("a dictionary"))
+                << exit(FatalIOError);
+        }
+        // LIGGGHTS refuses a modulus outside [5e6, 1e9] Pa unless told
+        if (eMin < 5e6)
+        {
+            Info<< "DEM: soft_particles yes (dem/variables youngsModulus " << eMin
+                << " < 5e6 Pa)" << endl;
+            command("soft_particles yes");
+        }
+        if (eMax > 1e9)
+        {
+            Info<< "DEM: hard_particles yes (dem/variables youngsModulus " << eMax
+                << " > 1e9 Pa)" << endl;
+            command("hard_particles yes");
         }
     }
 }
