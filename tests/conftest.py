@@ -1,1 +1,65 @@
-"""Shared pytest set-up."""
+"""Shared pytest set-up: the markers by folder and module (pyproject.toml declares them).
+
+``quick`` (``./Alltest -m quick``, under 3 minutes): geometry, post-processing and the
+package, the force-model tables, bad input, and one coupled smoke run: everything under QUICK
+except what SLOW names. ``slow``: the tests of those folders that take seconds each (the shallow
+model's runs, the longest post-processing runs, every installed script started once); the full
+suite runs them.
+"""
+from __future__ import annotations
+
+from pathlib import Path
+
+import pytest
+
+TESTS = Path(__file__).resolve().parent
+
+#: a folder (ending in /), a module, or one test (module::name, parameters included or not)
+QUICK = (
+    "meshes/",
+    "cfddem/",
+    "coupling/forceModels/test_force_tables.py",
+    "coupling/test_bad_input.py",
+    "cases/test_smokeBox.py::test_smoke_coupled_chain[1-None]",
+    "setup/test_lint.py",
+)
+
+SLOW = (
+    "cfddem/test_shallow.py",
+    "cfddem/test_post_profiles.py::test_only_the_flowing_beads_count",
+    "cfddem/test_post_profiles.py::test_depth_is_measured_from_the_floor_not_the_box_padding",
+    "cfddem/test_post_profiles.py::test_progress_bar_over_the_dump_files",
+    "cfddem/test_post_chutepost.py::test_chutepost_on_a_synthetic_case",
+    "cfddem/test_packaging.py::test_installed_script_answers_help",
+)
+
+
+def _id(item: pytest.Item) -> str:
+    """The item's id relative to tests/: 'cfddem/test_x.py::test_y[param]'."""
+    name = item.nodeid.split("::", 1)[1] if "::" in item.nodeid else ""
+    return f"{Path(item.path).resolve().relative_to(TESTS).as_posix()}::{name}"
+
+
+def _matches(test_id: str, pattern: str) -> bool:
+    if pattern.endswith("/"):
+        return test_id.startswith(pattern)
+    module, _, rest = test_id.partition("::")
+    if "::" not in pattern:
+        return module == pattern
+    if "[" in pattern:
+        return test_id == pattern
+    return test_id == pattern or test_id.startswith(pattern + "[")
+
+
+def pytest_collection_modifyitems(config: pytest.Config, items: list[pytest.Item]) -> None:
+    ids = [_id(item) for item in items]
+    collected = {i.partition("::")[0] for i in ids}
+    for pattern in SLOW + QUICK:
+        module = pattern.partition("::")[0]
+        if module in collected and not any(_matches(i, pattern) for i in ids):
+            raise pytest.UsageError(f"tests/conftest.py: '{pattern}' names no test of {module}")
+    for item, test_id in zip(items, ids):
+        if any(_matches(test_id, p) for p in SLOW):
+            item.add_marker(pytest.mark.slow)
+        elif any(_matches(test_id, p) for p in QUICK):
+            item.add_marker(pytest.mark.quick)
