@@ -136,3 +136,36 @@ def test_the_named_exponents_of_1mm_glass_in_water():
     assert c.richardson_zaki_void_fraction(0.03, 0.146, n_gad) == pytest.approx(0.584, abs=0.002)
     assert c.richardson_zaki_wall_velocity(0.146, 1e-3, 0.01) == pytest.approx(
         0.146 * 10**-0.1, rel=1e-12)
+
+
+# The hand-computed rows of libcoupling's force-model table (tests/coupling/forceModels/
+# test_force_tables.py): the Python closures are the same laws as the compiled models.
+#   Fnorm_eps = F/(3 pi mu d eps |u|), Re = eps |u| d/nu;  Fnorm = beta_p/(3 pi mu d), Re = |u| d/nu
+FORCE_TABLE = [
+    ("DiFelice", 0.6, 1, 7.3015, 1e-4), ("DiFelice", 0.6, 10, 9.4929, 1e-4),
+    ("DiFelice", 0.6, 100, 25.3523, 1e-4), ("DiFelice", 0.9, 10, 2.6722, 1e-4),
+    ("DiFelice", 0.4, 50, 59.0618, 1e-4),
+    ("SchillerNaumann", 1.0, 0.1, 1.03084, 1e-5), ("SchillerNaumann", 1.0, 1, 1.15, 1e-6),
+    ("SchillerNaumann", 1.0, 10, 1.72961, 1e-5), ("SchillerNaumann", 1.0, 100, 4.54888, 1e-5),
+    ("GidaspowErgunWenYu", 0.45, 1, 10.28241, 1e-5), ("GidaspowErgunWenYu", 0.45, 100, 19.90741, 1e-5),
+    ("GidaspowErgunWenYu", 0.6, 10, 6.52778, 1e-5), ("GidaspowErgunWenYu", 0.85, 10, 2.54208, 1e-5),
+    ("GidaspowErgunWenYu", 0.95, 1, 1.31149, 1e-5),
+]
+
+
+@pytest.mark.parametrize("model, eps, re, expected, tol", FORCE_TABLE,
+                         ids=[f"{r[0]}-{r[1]}-{r[2]}" for r in FORCE_TABLE])
+def test_closures_give_the_force_model_table(model, eps, re, expected, tol):
+    d, rho, nu = 1e-3, 1000.0, 1e-6
+    mu = rho * nu
+    if model == "DiFelice":
+        slip = re * nu / (eps * d)
+        value = c.di_felice_force(eps, slip, d, rho, nu) / (3 * math.pi * mu * d * eps * slip)
+    elif model == "SchillerNaumann":
+        slip = re * nu / d
+        value = c.schiller_naumann_drag(slip, d, rho, nu) / slip / (3 * math.pi * mu * d)
+    else:
+        slip = re * nu / d
+        beta_p = c.gidaspow_beta(eps, slip, d, rho, nu) * math.pi / 6 * d**3 / (1 - eps)
+        value = beta_p / (3 * math.pi * mu * d)
+    assert value == pytest.approx(expected, rel=tol)
