@@ -199,3 +199,14 @@ def test_soft_modulus_typed_in_the_input_says_where_it_belongs(tmp_path):
     assert proc.returncode != 0 and proc.returncode not in (-11, 139, -6, 134), out[-2000:]
     for f in ["youngsModulus >= 5e6", "soft_particles", "dem/variables", "couplingProperties"]:
         assert f in out, f"missing {f!r} in:\n{out[-2500:]}"
+
+
+@pytest.mark.parametrize("wall", ["slip", "noSlip"])
+def test_wall_type_is_a_case_choice(tmp_path, wall):
+    """fluidizedBed's 0/U: the side walls' type is its top-level wallType."""
+    case = bed_case(tmp_path)
+    set_entry(case, "0/U", "wallType", wall)
+    solve(case)
+    written = (case / "0.0002/U").read_text()
+    block = written[written.index("walls"):]
+    assert re.match(r"walls\s*\{\s*type\s+" + wall + r";", block), block[:200]
