@@ -7,6 +7,8 @@ from pathlib import Path
 
 import pytest
 
+from cfddem.closures import G
+
 MAKE = Path(__file__).resolve().parents[2] / "meshes" / "make"
 
 
@@ -28,7 +30,7 @@ def test_make_writes_the_case(openfoam, tmp_path):
     assert "checkMesh OK" in r.stdout and str(case / "constant" / "polyMesh") in r.stdout
     info = json.loads((dem / "geometry.json").read_text())
     assert info["parameters"]["opening"] == pytest.approx(0.015)
-    assert info["gravity"] == [0.0, -9.81, 0.0]
+    assert info["gravity"] == [0.0, -G, 0.0]
     assert info["mesh"]["volume"] == pytest.approx(info["exact"]["volume"], rel=1e-9)
     data = (dem / "walls.data").read_text().splitlines()
     n = int(data[2].split()[0])

@@ -9,6 +9,7 @@ import subprocess
 import numpy as np
 import pytest
 
+from cfddem.closures import G
 from meshes import params, wallparticles
 
 LIGGGHTS_INPUT = """\
@@ -29,7 +30,7 @@ fix m4 all property/global coefficientFriction peratomtypepair 1 0.3
 pair_style gran model hertz tangential history
 pair_coeff * *
 timestep 1e-5
-fix gravi all gravity 9.81 vector {g[0]} {g[1]} {g[2]}
+fix gravi all gravity {g_mag} vector {g[0]} {g[1]} {g[2]}
 fix cad all mesh/surface file {stl} type 1
 fix walls all wall/gran model hertz tangential history mesh n_meshes 1 meshes cad
 {atoms}
@@ -56,7 +57,7 @@ def test_particles_thrown_at_the_contraction_stay_in_the_fluid_mesh(built, tmp_p
     vel = [(0.5, 0.0, 0.0), (-0.5, 0.0, 0.0), (0.0, 0.5, 0.0)]
     lo, hi = prism.bounds()
     text = LIGGGHTS_INPUT.format(
-        lo=lo - 5 * d, hi=hi + 5 * d, skin=0.5 * d, g=np.array(p.gravity()) / 9.81,
+        lo=lo - 5 * d, hi=hi + 5 * d, skin=0.5 * d, g_mag=G, g=np.array(p.gravity()) / G,
         stl=r.stl["allWalls"], d=d,
         atoms="\n".join(f"create_atoms 1 single {x} {y} {zz} units box" for x, y, zz in start),
         velocities="\n".join(f"set atom {i + 1} vx {v[0]} vy {v[1]} vz {v[2]}"
@@ -89,7 +90,7 @@ def test_particles_thrown_at_the_wedges_blunt_ends_stay_in_the_fluid_mesh(built,
     vel = [(0.0, 0.0, -0.5), (0.0, 0.0, -0.5), (0.5, 0.0, 0.0)]
     lo, hi = prism.bounds()
     text = LIGGGHTS_INPUT.format(
-        lo=lo - 5 * d, hi=hi + 5 * d, skin=0.5 * d, g=np.array(p.gravity()) / 9.81,
+        lo=lo - 5 * d, hi=hi + 5 * d, skin=0.5 * d, g_mag=G, g=np.array(p.gravity()) / G,
         stl=r.stl["allWalls"], d=d,
         atoms="\n".join(f"create_atoms 1 single {x} {y} {zz} units box" for x, y, zz in start),
         velocities="\n".join(f"set atom {i + 1} vx {v[0]} vy {v[1]} vz {v[2]}"
