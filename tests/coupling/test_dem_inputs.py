@@ -65,7 +65,7 @@ def first_dump(case):
     lines = f.read_text().splitlines()
     n = int(lines[3])
     cols = lines[8].split()[2:]
-    data = np.array([[float(v) for v in l.split()] for l in lines[9:9 + n]])
+    data = np.array([[float(v) for v in ln.split()] for ln in lines[9:9 + n]])
     return n, dict(zip(cols, data.T))
 
 
@@ -162,8 +162,8 @@ def test_word_variable_reaches_the_input(tmp_path, value, use):
     set_entry(case, CP, "dem/variables/bedFile", value)
     set_entry(case, CP, "dem/variables/bedEvery", 10)
     solve(case)
-    rows = [l for l in (case / "dem/out/bedFromWord.txt").read_text().splitlines()
-            if l and not l.startswith("#")]
+    rows = [ln for ln in (case / "dem/out/bedFromWord.txt").read_text().splitlines()
+            if ln and not ln.startswith("#")]
     assert len(rows) == 3                           # steps 0, 10 and 20
     assert not (case / "dem/out/bed.txt").exists()
 
