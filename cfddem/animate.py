@@ -10,8 +10,8 @@ of ``constant/couplingProperties``, or ``--dt``) stamped on each frame, axes in 
 * **Walls**: for a chute case (``dem/mesh/geometry.json`` with width, length and the
   contraction) the channel's outline in the top view (side walls and contraction solid, inlet
   and outlet dashed); for a constriction (bridging) the conduit's section from
-  :mod:`meshes.constriction`; in other views, and for a case without geometry, the extent of
-  the geometry or the dump's box.
+  :mod:`meshes.constriction`, inlet, outlet and the opening (the throat's top) dashed; in
+  other views, and for a case without geometry, the extent of the geometry or the dump's box.
 * **Views**: ``top`` (the plane of the geometry's floor plan: z-x for the chute, x-y for the
   conduit; without geometry the box's two largest extents), ``side`` (the chute's z-y, the
   conduit's z-y; the box's largest and smallest extents) or two axis letters, horizontal first
@@ -22,7 +22,8 @@ of ``constant/couplingProperties``, or ``--dt``) stamped on each frame, axes in 
   (first and last kept), so a long run renders in seconds.
 * **Output**: the format follows ``--out``'s extension: ``.gif`` through Pillow (in the
   venv; the figure drawn once, the particles over it per frame), ``.mp4`` through matplotlib's
-  FFMpegWriter, which needs ``ffmpeg`` on PATH (Debian: ``apt-get install ffmpeg``).
+  FFMpegWriter, which needs ``ffmpeg`` on PATH (Debian: ``apt-get install ffmpeg``);
+  ``--format auto`` writes the MP4 when ffmpeg is there, else the GIF (the scenes' Allruns do).
 
 Bad input (no dump, an unknown view, a missing writer, no time step) stops with a message
 naming the path or option, exit status 2.
@@ -103,6 +104,10 @@ def constriction_walls(par: dict) -> Walls:
         a, b = sorted(edge)
         line = {u: pts[[a, b], 0], v: pts[[a, b], 1]}
         (walls.open if name in ("inlet", "outlet") else walls.solid).append(line)
+    # the opening: the top of the throat, where discharge is counted and an arch forms
+    c = Constriction(**par)
+    walls.open.append({u: np.array([-0.5 * c.opening, 0.5 * c.opening]),
+                       v: np.full(2, float(c.downstream_length))})
     return walls
 
 
@@ -248,6 +253,18 @@ def _writer(out: Path, fps: float):
                                "install ffmpeg); or write a .gif (Pillow)")
         return animation.FFMpegWriter(fps=fps, codec="h264", extra_args=["-pix_fmt", "yuv420p"])
     raise AnimateError(f"--out {out}: unknown format {ext or '(no extension)'}; use .gif or .mp4")
+
+
+def output_format(name: str) -> str:
+    """``gif``, ``mp4``, or ``auto``: an MP4 when ffmpeg is on PATH (matplotlib finds it), else a
+    GIF (Pillow, in the venv)."""
+    if name == "auto":
+        from matplotlib import animation
+
+        return "mp4" if animation.writers.is_available("ffmpeg") else "gif"
+    if name not in ("gif", "mp4"):
+        raise AnimateError(f"--format {name!r}: use auto, gif or mp4")
+    return name
 
 
 def render(case: str | Path = ".", dumps: str = DUMPS, out: str | Path | None = None,
@@ -404,6 +421,8 @@ def main(argv: list[str] | None = None) -> int:
                    f"{DUMPS})")
     p.add_argument("-o", "--out", default=OUT, help=f"output in the case, .gif or .mp4 "
                    f"(default {OUT})")
+    p.add_argument("--format", help="auto (an MP4 when ffmpeg is on PATH, else a GIF), gif or "
+                   "mp4: replaces --out's extension (default: --out's own)")
     p.add_argument("--dt", type=float, help="DEM time step [s] (default: dem/timeStep of "
                    "constant/couplingProperties)")
     p.add_argument("--view", default="auto", help="top, side, auto (= top) or two axis letters, "
@@ -424,6 +443,8 @@ def main(argv: list[str] | None = None) -> int:
     if not a.case.is_dir():
         p.error(f"--case {a.case}: no such folder")
     try:
+        if a.format is not None:
+            a.out = str(Path(a.out).with_suffix("." + output_format(a.format)))
         r = render(a.case, a.dumps, a.out, a.dt, a.view, a.types, a.wall_particles, a.stride,
                    a.max_frames, a.fps, a.vmax, a.dpi, a.title)
     except (AnimateError, DumpFormatError, FileNotFoundError) as exc:

@@ -232,7 +232,9 @@ def execute(spec: RunSpec, case: Path, root: Path, env: dict[str, str], window: 
                                    "dem/variables/nParticles", env)))
     status = "time-limit"
     with open(folder / "log.Allrun", "w") as out:
-        proc = subprocess.Popen(["./Allrun"], cwd=folder, env=dict(env, PWD=str(folder)),
+        # no film of each run (cases/bridging/Allrun's bridgingAnimate)
+        proc = subprocess.Popen(["./Allrun"], cwd=folder,
+                                env=dict(env, PWD=str(folder), CFDDEM_ANIMATION="none"),
                                 stdout=out,
                                 stderr=subprocess.STDOUT, start_new_session=True)
         while proc.poll() is None:

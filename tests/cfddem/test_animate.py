@@ -128,7 +128,10 @@ def test_constriction_walls():
                                         upstream_length=0.06, downstream_length=0.02,
                                         taper_angle=45.0))
     assert w.plan == "xy" and w.extent["x"] == pytest.approx((-0.03, 0.03))
-    assert len(w.open) == 2 and len(w.solid) == 6
+    assert len(w.open) == 3 and len(w.solid) == 6
+    opening = w.open[2]                 # dashed across the throat's top (where arches form)
+    assert opening["x"] == pytest.approx([-0.008, 0.008])
+    assert opening["y"] == pytest.approx([0.02, 0.02])
     assert animate.resolve_view("side", w) == "zy"
 
 
@@ -141,6 +144,19 @@ def test_mp4(tmp_path):
                             "-show_entries", "stream=nb_read_frames", "-of", "csv=p=0",
                             str(r.out)], capture_output=True, text=True, check=True)
     assert int(probe.stdout.strip()) == 6
+
+
+def test_format_auto(tmp_path, capsys, monkeypatch):
+    """--format replaces --out's extension; auto is an MP4 exactly when ffmpeg is there."""
+    from matplotlib import animation
+    case = _case(tmp_path, 3)
+    assert animate.output_format("auto") == ("mp4" if shutil.which("ffmpeg") else "gif")
+    monkeypatch.setattr(animation.writers, "is_available", lambda name: False)
+    assert animate.main(["--case", str(case), "-o", "post/film.mp4", "--format", "auto"]) == 0
+    assert (case / "post/film.gif").exists() and not (case / "post/film.mp4").exists()
+    assert "post/film.gif (3 frame(s)" in capsys.readouterr().out
+    assert animate.main(["--case", str(case), "--format", "avi"]) == 2
+    assert "--format 'avi'" in capsys.readouterr().err
 
 
 def test_bad_input(tmp_path, capsys, monkeypatch):
