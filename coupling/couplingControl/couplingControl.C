@@ -16,6 +16,17 @@ Foam::couplingControl::formulationNames
     { formulationType::B, "B" },
 });
 
+namespace
+{
+    // Defaults of the stability limits
+    constexpr Foam::scalar defaultMaxVoidFractionChange = 0.05;
+    constexpr Foam::scalar defaultMaxCourant = 5;
+    constexpr Foam::scalar defaultMaxIntervalToResponseTime = 2;
+
+    // Relative round-off allowed in coupling interval/deltaT
+    constexpr Foam::scalar stepRatioTolerance = 1e-6;
+}
+
 
 Foam::couplingControl::couplingControl(const Time& runTime)
 :
@@ -43,11 +54,25 @@ Foam::couplingControl::couplingControl(const Time& runTime)
     (
         subDict("dem").getOrDefault<labelList>("uncoupledTypes", labelList())
     ),
-    maxVoidFractionChange_(getOrDefault<scalar>("maxVoidFractionChange", 0.05)),
-    maxCourant_(getOrDefault<scalar>("maxCourant", 5)),
+    maxVoidFractionChange_(getOrDefault<scalar>("maxVoidFractionChange", defaultMaxVoidFractionChange)),
+    maxCourant_(getOrDefault<scalar>("maxCourant", defaultMaxCourant)),
     maxIntervalToResponseTime_
     (
-        getOrDefault<scalar>("maxIntervalToResponseTime", 2)
+        getOrDefault<scalar>
+        (
+            "maxIntervalToResponseTime", defaultMaxIntervalToResponseTime
+        )
+    ),
+    g_
+    (
+        IOobject
+        (
+            "g",
+            runTime.constant(),
+            runTime,
+            IOobject::MUST_READ,
+            IOobject::NO_WRITE
+        )
     )
 {
     if (!(maxVoidFractionChange_ > 0) || maxVoidFractionChange_ > 1)
@@ -141,7 +166,7 @@ Foam::couplingControl::couplingControl(const Time& runTime)
     const scalar dtCfd = runTime.deltaTValue();
     const scalar ratio = couplingInterval()/dtCfd;
     cfdStepsPerCoupling_ = label(ratio + 0.5);
-    if (cfdStepsPerCoupling_ < 1 || mag(ratio - cfdStepsPerCoupling_) > 1e-6*ratio)
+    if (cfdStepsPerCoupling_ < 1 || mag(ratio - cfdStepsPerCoupling_) > stepRatioTolerance*ratio)
     {
         FatalIOErrorInFunction(*this)
             << "the coupling interval dem.timeStep*dem.stepsPerCoupling = "
@@ -169,5 +194,12 @@ bool Foam::couplingControl::couplingStep(const Time& runTime) const
     // timeIndex counts from the start time; couple on the first step of
     // every interval (index 1, 1+n, 1+2n, ...)
     return ((runTime.timeIndex() - runTime.startTimeIndex() - 1)
+          % cfdStepsPerCoupling_) == 0;
+}
+
+
+bool Foam::couplingControl::intervalEnd(const Time& runTime) const
+{
+    return ((runTime.timeIndex() - runTime.startTimeIndex())
           % cfdStepsPerCoupling_) == 0;
 }

@@ -4,7 +4,9 @@
     Reads constant/couplingProperties once (the one place it is read) and holds
     the settings every other part of the coupling needs: the mode, the
     formulation, the void-fraction floor, the coupling interval, the DEM time
-    step. Checks them on construction so that a bad dictionary is a clear
+    step; and the case's fluid properties (transportProperties) and gravity
+    (constant/g), read here once for the solver and the library alike.
+    Checks them on construction so that a bad dictionary is a clear
     FatalIOError naming the file and the key.
 \*---------------------------------------------------------------------------*/
 
@@ -14,6 +16,7 @@
 #include "IOdictionary.H"
 #include "Enum.H"
 #include "Time.H"
+#include "uniformDimensionedFields.H"
 
 namespace Foam
 {
@@ -59,6 +62,9 @@ private:
     scalar maxCourant_;
     scalar maxIntervalToResponseTime_;
 
+    //- Gravity (constant/g)
+    uniformDimensionedVectorField g_;
+
 public:
 
     //- Read constant/couplingProperties and transportProperties of the case
@@ -81,6 +87,15 @@ public:
     label cfdStepsPerCoupling() const { return cfdStepsPerCoupling_; }
     scalar rhoFluid() const { return rhoFluid_; }
     scalar nuFluid() const { return nuFluid_; }
+
+    //- Kinematic viscosity of the fluid (0 in a dry scene without one)
+    dimensionedScalar nu() const
+    {
+        return dimensionedScalar("nu", dimViscosity, nuFluid_);
+    }
+
+    //- Gravity of the case
+    const uniformDimensionedVectorField& g() const { return g_; }
     bool ignoreOutsideParticles() const { return ignoreOutsideParticles_; }
 
     //- Is a DEM atom of this LIGGGHTS type left out of the coupling? (fixed
@@ -108,6 +123,9 @@ public:
 
     //- Is this CFD time step a coupling step?
     bool couplingStep(const Time& runTime) const;
+
+    //- Is this CFD time step the last of its coupling interval?
+    bool intervalEnd(const Time& runTime) const;
 
     //- Sub-dictionary of the DEM engine
     const dictionary& demDict() const { return subDict("dem"); }

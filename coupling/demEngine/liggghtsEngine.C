@@ -289,21 +289,9 @@ void Foam::liggghtsEngine::defineVariables
     define("rho_f", control.rhoFluid());
     define("nu_f", control.nuFluid());
 
-    uniformDimensionedVectorField g
-    (
-        IOobject
-        (
-            "g",
-            runTime.constant(),
-            runTime,
-            IOobject::READ_IF_PRESENT,
-            IOobject::NO_WRITE,
-            false
-        ),
-        dimensionedVector(dimAcceleration, Zero)
-    );
-    const scalar gMag = mag(g.value());
-    const vector gDir = gMag > 0 ? g.value()/gMag : vector(0, 0, -1);
+    const vector& g = control.g().value();
+    const scalar gMag = mag(g);
+    const vector gDir = gMag > 0 ? g/gMag : vector(0, 0, -1);
     define("g_mag", gMag);
     define("g_x", gDir.x());
     define("g_y", gDir.y());

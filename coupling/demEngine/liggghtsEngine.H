@@ -71,8 +71,6 @@ public:
     static fileName checkpointFile(const word& timeName);
     static fileName checkpointMarker(const word& timeName);
 
-private:
-
 public:
 
     liggghtsEngine(const couplingControl& control, const fvMesh& mesh);
@@ -111,8 +109,6 @@ public:
 
     //- Total number of atoms in the DEM
     label nGlobal() const;
-
-    const fileName& screenFile() const { return screenFile_; }
 };
 
 } // End namespace Foam

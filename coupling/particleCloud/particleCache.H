@@ -51,7 +51,6 @@ private:
     DynamicList<label> newTags_;
     DynamicList<entry> newEntries_;
     Map<label> indexOf_;
-    label nAligned_ = 0;
 
 public:
 
@@ -67,7 +66,6 @@ public:
         }
         if (same) return;
 
-        ++nAligned_;
         indexOf_.clear();
         forAll(tags_, k) indexOf_.set(tags_[k], k);
         newTags_.setSize(n);
@@ -86,9 +84,6 @@ public:
     entry& operator[](const label i) { return entries_[i]; }
 
     label size() const { return entries_.size(); }
-
-    //- How many steps needed a re-alignment by id
-    label nAligned() const { return nAligned_; }
 };
 
 } // End namespace Foam

@@ -2,6 +2,14 @@
 #include "mathematicalConstants.H"
 #include "clockTime.H"
 
+namespace
+{
+    // A kernel's margin is kept a hair inside the distance it was found
+    // for, so that a move of exactly the margin (round-off in the face
+    // distances) rebuilds
+    constexpr Foam::scalar marginShrink = 1e-9;
+}
+
 Foam::particleCloud::particleCloud
 (
     const fvMesh& mesh,
@@ -10,7 +18,7 @@ Foam::particleCloud::particleCloud
 :
     mesh_(mesh),
     control_(control),
-    g_(Zero),
+    g_(control.g().value()),
     engine_(control, mesh),
     locate_(locateModel::New(control, mesh)),
     voidFraction_(voidFractionModel::New(control, mesh, locate_())),
@@ -24,6 +32,7 @@ Foam::particleCloud::particleCloud
     apparentMass_(false),
     nOwnHeld_(0),
     gathered_(false),
+    nHeld_(0),
     volumeError_(0),
     clippedFraction_(0),
     momentumError_(Zero),
@@ -33,19 +42,9 @@ Foam::particleCloud::particleCloud
     nRebuilt_(0),
     timers_(),
     smoothingTime_(0),
-    demSteps_(0)
+    demSteps_(0),
+    diagnostics_(mesh.time())
 {
-    uniformDimensionedVectorField g
-    (
-        IOobject
-        (
-            "g", mesh.time().constant(), mesh,
-            IOobject::READ_IF_PRESENT, IOobject::NO_WRITE, false
-        ),
-        dimensionedVector(dimAcceleration, Zero)
-    );
-    g_ = g.value();
-
     // A scene models only what it names: no entry, no force
     const dictionary& fDict = control.subDict("forceModels");
     for (const entry& e : fDict)
@@ -58,7 +57,7 @@ Foam::particleCloud::particleCloud
         }
         forces_.append(forceModel::New(e.keyword(), e.dict(), control, g_));
         needs_ |= forces_.last().needs();
-        apparentMass_ = apparentMass_ || forces_.last().type() == "addedMass";
+        apparentMass_ = apparentMass_ || forces_.last().addsApparentMass();
     }
     if (forces_.empty())
     {
@@ -119,9 +118,8 @@ void Foam::particleCloud::gather(volScalarField& eps)
         if (!reuse)
         {
             // A particle new to this rank walks from the cell of the atom
-            // before it (LIGGGHTS keeps atoms roughly in space order), not
-            // from an octree search: the first step of a 20k-bead bed took
-            // 19 ms in findCell
+            // before it (LIGGGHTS keeps atoms roughly in space order): a
+            // walk of a few faces instead of an octree search per particle
             scalar margin = 0;
             const label hint = e.cell >= 0 ? e.cell : lastCell;
             e.cell = locate_->locate(x, hint, margin);
@@ -193,9 +191,7 @@ void Foam::particleCloud::gather(volScalarField& eps)
                 (
                     held_.x[i], 0.5*held_.d[i], held_.cell[i], kernel_
                 );
-                // A hair inside, so that a move of exactly the margin
-                // (round-off in the face distances) rebuilds
-                e.margin = (1 - 1e-9)*min(e.margin, m);
+                e.margin = (1 - marginShrink)*min(e.margin, m);
                 ++nRebuilt;
             }
             e.kernelIndex = i;
@@ -485,6 +481,7 @@ void Foam::particleCloud::evolve
         engine_.run(control_.demStepsPerCoupling());
         timers_.add(stageTimers::dem, clock.elapsedTime());
         demSteps_ += control_.demStepsPerCoupling();
+        recordStep(eps);
         return;
     }
 
@@ -495,9 +492,12 @@ void Foam::particleCloud::evolve
     }
     else
     {
-        // Keep eps constant in time (no spurious d(eps)/dt)
+        // Keep eps constant in time (no spurious d(eps)/dt); nothing
+        // routed, every kernel kept
         eps.primitiveFieldRef() = eps.oldTime().primitiveField();
         eps.correctBoundaryConditions();
+        nMisfits_ = 0;
+        nRebuilt_ = 0;
     }
 
     computeForces(eps, U, p, Ksl, KslUs, fExplicit);
@@ -509,6 +509,54 @@ void Foam::particleCloud::evolve
         engine_.run(control_.demStepsPerCoupling());
         timers_.add(stageTimers::dem, clock.elapsedTime());
         demSteps_ += control_.demStepsPerCoupling();
+    }
+    recordStep(eps);
+}
+
+
+void Foam::particleCloud::recordStep(const volScalarField& eps)
+{
+    couplingDiagnostics::step s;
+    s.time = mesh_.time().value();
+    s.demAtoms = engine_.nGlobal();
+    if (!control_.dry())
+    {
+        nHeld_ = nParticles();
+        s.particles = nHeld_;
+        s.misfits = nMisfits_;
+        s.reused = nHeld_ - nRebuilt_;
+        s.force = exchangedForce_;
+        s.epsMin = gMin(eps.primitiveField());
+        s.epsMax = gMax(eps.primitiveField());
+        s.volumeError = volumeError_;
+        s.momentumError = mag(momentumError_);
+        s.flooredCells = nFloored_;
+        s.clippedFraction = clippedFraction_;
+    }
+    diagnostics_.setStep(s);
+}
+
+
+Foam::scalar Foam::particleCloud::apparentMassCoefficient() const
+{
+    scalar Ca = 0;
+    for (const forceModel& m : forces_)
+    {
+        Ca += m.apparentMassCoefficient();
+    }
+    return Ca;
+}
+
+
+void Foam::particleCloud::write()
+{
+    if (mesh_.time().writeTime())
+    {
+        checkpoint();
+    }
+    if (diagnostics_.pending() && control_.intervalEnd(mesh_.time()))
+    {
+        diagnostics_.writeStep(timers_);
     }
 }
 
@@ -544,7 +592,7 @@ void Foam::particleCloud::report() const
             << timers_.last(stageTimers::dem) << " s" << nl;
         return;
     }
-    Info<< "Coupling: particles " << nParticles()
+    Info<< "Coupling: particles " << nHeld_
         << " of DEM atoms " << engine_.nGlobal()
         << " (misfits routed " << nMisfits_ << ", kernels rebuilt "
         << nRebuilt_ << ")"
@@ -562,7 +610,7 @@ void Foam::particleCloud::report() const
 }
 
 
-void Foam::particleCloud::summary(const scalar wallTime) const
+void Foam::particleCloud::summary(const scalar wallTime)
 {
     // Rank 0's times (the slowest rank sets the pace; ranks differ little
     // when the decompositions are aligned)
@@ -585,4 +633,13 @@ void Foam::particleCloud::summary(const scalar wallTime) const
         << "    DEM throughput: " << demSteps_*scalar(engine_.nGlobal())
            /max(timers_.total(stageTimers::dem), VSMALL)
         << " particle-steps/s" << nl << endl;
+
+    couplingDiagnostics::summary s;
+    s.wallTime = wallTime;
+    s.demSteps = demSteps_;
+    s.demAtoms = engine_.nGlobal();
+    s.smoothing = smoothing_->active() ? smoothingTime_ : -1;
+    diagnostics_.writeSummary(timers_, s);
+    Info<< "Coupling diagnostics: " << diagnostics_.path()/"coupling.dat"
+        << ", " << diagnostics_.path()/"timing.json" << nl << endl;
 }

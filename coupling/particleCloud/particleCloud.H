@@ -32,6 +32,7 @@
 #include "particleCache.H"
 #include "Map.H"
 #include "stageTimers.H"
+#include "couplingDiagnostics.H"
 
 namespace Foam
 {
@@ -40,7 +41,7 @@ class particleCloud
 {
     const fvMesh& mesh_;
     const couplingControl& control_;
-    vector g_;
+    const vector g_;
 
     liggghtsEngine engine_;
     autoPtr<locateModel> locate_;
@@ -82,6 +83,7 @@ class particleCloud
     bool gathered_;
 
     // Diagnostics of the last step
+    label nHeld_;                //!< particles located (global)
     scalar volumeError_;
     scalar clippedFraction_;     //!< particle volume the floor removed, relative
     vector momentumError_;
@@ -92,6 +94,12 @@ class particleCloud
     stageTimers timers_;
     scalar smoothingTime_;       //!< part of the void fraction and forces stages
     label demSteps_;
+
+    //- The table of every coupling step and the run's timing summary
+    couplingDiagnostics diagnostics_;
+
+    //- Hand the step just made to the diagnostics
+    void recordStep(const volScalarField& eps);
 
     void gather(volScalarField& eps);
     void computeVoidFraction(volScalarField& eps);
@@ -124,14 +132,23 @@ public:
     //- Global number of particles held (= DEM atoms inside the mesh)
     label nParticles() const;
 
-    //- |sum V_p - sum (1-eps) V| / sum V_p of the last step (before floor)
-    scalar volumeError() const { return volumeError_; }
-
     liggghtsEngine& engine() { return engine_; }
+    const liggghtsEngine& engine() const { return engine_; }
+
+    const couplingControl& control() const { return control_; }
+
+    //- The smallest apparent-mass coefficient C_a of the force models
+    //  (the sum over the models that add one; 0: none)
+    scalar apparentMassCoefficient() const;
 
     //- At a write time: the DEM checkpoint of the same instant, then the
     //  marker that says this time's checkpoint (fluid and DEM) is complete
     void checkpoint();
+
+    //- At the end of every CFD step, after the fluid's fields are written:
+    //  the checkpoint at a write time, the diagnostics row of a coupling
+    //  interval that ends
+    void write();
 
     //- One line of diagnostics for the log
     void report() const;
@@ -139,8 +156,9 @@ public:
     //- The run's stage timers (the solver adds its fluid solve)
     stageTimers& timers() { return timers_; }
 
-    //- Where the time went, at the end of a run
-    void summary(const scalar wallTime) const;
+    //- Where the time went, at the end of a run: in the log and in the
+    //  diagnostics' timing summary
+    void summary(const scalar wallTime);
 };
 
 } // End namespace Foam

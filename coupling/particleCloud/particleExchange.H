@@ -70,8 +70,6 @@ public:
         particleData& guests
     );
 
-    label nGuests() const { return guestProc_.size(); }
-
     //- Send the guests' forces and added masses home; add the returned
     //  ones to 'forces' and 'masses' (indexed like the arrays given to route)
     void returnForces

@@ -11,6 +11,7 @@
 #include "FixedList.H"
 #include "scalar.H"
 #include "word.H"
+#include "clockTime.H"
 
 namespace Foam
 {
@@ -35,6 +36,39 @@ public:
         return names[s];
     }
 
+    //- One word per stage (the columns of the diagnostics table)
+    static const char* key(const stage s)
+    {
+        static const char* keys[nStages] =
+        {
+            "DEM", "locate", "exchange", "voidFraction", "forces", "pairs",
+            "checks", "fluid"
+        };
+        return keys[s];
+    }
+
+    //- Adds the wall time of its own life to a stage
+    class scope
+    {
+        stageTimers& timers_;
+        const stage stage_;
+        clockTime clock_;
+
+    public:
+
+        scope(stageTimers& timers, const stage s)
+        :
+            timers_(timers),
+            stage_(s),
+            clock_()
+        {}
+
+        ~scope() { timers_.add(stage_, clock_.elapsedTime()); }
+
+        scope(const scope&) = delete;
+        void operator=(const scope&) = delete;
+    };
+
 private:
 
     FixedList<scalar, nStages> last_;
@@ -55,6 +89,10 @@ public:
 
     scalar last(const stage s) const { return last_[s]; }
     scalar total(const stage s) const { return total_[s]; }
+
+    //- Every stage of the last step, and of the run
+    const FixedList<scalar, nStages>& last() const { return last_; }
+    const FixedList<scalar, nStages>& total() const { return total_; }
 
     //- Coupling overhead: locate, exchange, void fraction, forces, pairs and
     //  checks (the report line, the stability checks and the fluid's

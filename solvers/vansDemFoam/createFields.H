@@ -1,31 +1,13 @@
-// The coupling settings (constant/couplingProperties) and the fluid
+// The coupling settings (constant/couplingProperties), the fluid's
+// properties (transportProperties) and gravity (constant/g), read once
 couplingControl coupling(runTime);
+const dimensionedScalar nu(coupling.nu());
+const uniformDimensionedVectorField& g = coupling.g();
 
-// A dry scene (the DEM alone) needs no fluid: transportProperties, p and U
-// are then optional (zero when absent)
+// A dry scene (the DEM alone) needs no fluid: p and U are then optional
+// (zero when absent)
 const IOobject::readOption fluidRead =
     coupling.dry() ? IOobject::READ_IF_PRESENT : IOobject::MUST_READ;
-
-Info<< "Reading transportProperties" << endl;
-IOdictionary transportProperties
-(
-    IOobject
-    (
-        "transportProperties",
-        runTime.constant(),
-        mesh,
-        fluidRead,
-        IOobject::NO_WRITE
-    )
-);
-const dimensionedScalar nu
-(
-    transportProperties.found("nu")
-  ? dimensionedScalar("nu", dimViscosity, transportProperties)
-  : dimensionedScalar("nu", dimViscosity, 0)
-);
-
-#include "readGravitationalAcceleration.H"
 
 // Read like the read constructor when the file exists (its boundary
 // conditions included); a missing file is an error unless the scene is dry
@@ -80,29 +62,10 @@ voidfraction.correctBoundaryConditions();
 voidfraction.oldTime();
 
 // The fluid's void fraction: the particles' (voidfraction, exact: sum of
-// particle volumes = sum of (1 - eps) V) reached at a bounded rate, at most
-// maxVoidFractionChange per CFD step and spread over the CFD steps of a
-// coupling interval (fluidVoidFraction.H). Same boundary conditions; read on
-// a restart (old-time value of the first step); a case without it starts
-// from voidfraction.
-volScalarField voidfractionFluid
-(
-    IOobject
-    (
-        "voidfractionFluid", runTime.timeName(), mesh,
-        IOobject::READ_IF_PRESENT, IOobject::AUTO_WRITE
-    ),
-    voidfraction
-);
-voidfractionFluid.correctBoundaryConditions();
-voidfractionFluid.oldTime();
-// A fresh start: particles found by the first coupling step were there at the
-// start time (an initial condition, not a displacement of fluid)
-bool fluidVoidFractionInitial = true;
-{
-    IOobject io("voidfractionFluid", runTime.timeName(), mesh, IOobject::NO_READ);
-    fluidVoidFractionInitial = !io.typeHeaderOk<volScalarField>(true);
-}
+// particle volumes = sum of (1 - eps) V) reached at a bounded rate
+// (fluidVoidFraction); same boundary conditions, read on a restart
+fluidVoidFraction fluidEps(voidfraction, coupling);
+volScalarField& voidfractionFluid = fluidEps.eps();
 
 // Fluid-particle exchange, per unit fluid mass: the implicit coefficient
 // Ksl [1/s], Ksl times the averaged particle velocity, explicit reactions

@@ -3,8 +3,8 @@
 // with the body forces (gravity, drag towards Us, explicit reactions) on
 // faces, like the buoyancy of buoyantPimpleFoam: no checkerboarding where
 // the drag is large. The cell velocity is corrected with cell gradients: the
-// face-reconstructed correction misbehaved next to outlets on gmsh meshes
-// (cases/chuteSlurry blew up in its first step; pimpleFoam did not).
+// face-reconstructed correction (fvc::reconstruct) is inaccurate next to
+// outlets and in the tapered cells of gmsh meshes.
 {
     const volScalarField rAU("rAU", 1.0/UEqn.A());
     const surfaceScalarField rAUf("rAUf", fvc::interpolate(rAU));

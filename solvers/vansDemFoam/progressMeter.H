@@ -3,17 +3,20 @@ Class
     Foam::progressMeter
 
 Description
-    The time left of a run from its recent rate: simulated seconds per wall
-    second over the last 5 % of the wall time so far (at least the last 30 s).
-    The cost of a step changes as the bed fills or drains, so a whole-run
-    average lags behind it. Times are written h:mm:ss.
+    The run's progress in the log, for cfddem.progress and the terminal:
+    simulated time, share done, particles, wall time and the time left,
+    every few wall seconds and at every write time and the end. The time
+    left comes from the recent rate: simulated seconds per wall second over
+    the last 5 % of the wall time so far (at least the last 30 s). The cost
+    of a step changes as the bed fills or drains, so a whole-run average
+    lags behind it. Times are written h:mm:ss.
 \*---------------------------------------------------------------------------*/
 
 #ifndef progressMeter_H
 #define progressMeter_H
 
-#include "scalar.H"
-#include "word.H"
+#include "Time.H"
+#include "clockTime.H"
 
 #include <cmath>
 #include <cstdio>
@@ -25,21 +28,68 @@ namespace Foam
 
 class progressMeter
 {
+    const Time& runTime_;
+    const scalar tStart_;
     const scalar tEnd_;
+
+    //- Wall time from the start of the time loop
+    clockTime wallClock_;
+
+    //- Wall time of the last line written
+    scalar lastLine_;
 
     //- (wall, simulated) time samples, oldest first, back to one window
     std::deque<std::pair<scalar, scalar>> samples_;
+
+    //- Added to the percentage done before it is rounded down
+    static constexpr scalar percentRoundOff = 1e-6;
+
+    //- Longer times are written as unknown
+    static constexpr scalar maxSeconds = 1e12;
 
 public:
 
     static constexpr scalar windowFraction = 0.05;
     static constexpr scalar minWindow = 30;
 
-    progressMeter(const scalar tStart, const scalar tEnd)
+    //- Wall seconds between two lines (other than at write times)
+    static constexpr scalar lineInterval = 5;
+
+    explicit progressMeter(const Time& runTime)
     :
-        tEnd_(tEnd)
+        runTime_(runTime),
+        tStart_(runTime.startTime().value()),
+        tEnd_(runTime.endTime().value()),
+        wallClock_(),
+        lastLine_(-GREAT)
     {
-        samples_.emplace_back(0, tStart);
+        samples_.emplace_back(0, tStart_);
+    }
+
+    //- Wall seconds since the time loop started
+    scalar elapsed() const { return wallClock_.elapsedTime(); }
+
+    //- The progress line, when one is due (the end of a CFD step)
+    void write(const label nParticles)
+    {
+        const scalar wall = elapsed();
+        if
+        (
+            wall - lastLine_ < lineInterval
+         && !runTime_.writeTime() && runTime_.run()
+        )
+        {
+            return;
+        }
+        lastLine_ = wall;
+        const scalar t = runTime_.value();
+        const scalar done = (t - tStart_)/max(tEnd_ - tStart_, VSMALL);
+        const scalar left = secondsLeft(wall, t);
+        // the share done rounded down, a whole percent reached at its time
+        Info<< "Progress: t = " << t << " s, "
+            << label(100*done + percentRoundOff) << " % done, particles "
+            << nParticles << ", elapsed " << hms(wall)
+            << ", ETA " << hms(left) << nl << endl;
     }
 
     //- Add the sample (wall, t); the wall seconds left, negative while unknown
@@ -68,7 +118,7 @@ public:
     //- Seconds as h:mm:ss ("-:--:--" when negative or unknown)
     static word hms(const scalar seconds)
     {
-        if (!(seconds >= 0) || seconds > 1e12)
+        if (!(seconds >= 0) || seconds > maxSeconds)
         {
             return word("-:--:--", false);
         }

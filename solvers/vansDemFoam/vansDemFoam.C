@@ -20,8 +20,11 @@ Description
 #include "pimpleControl.H"
 #include "fixedFluxPressureFvPatchScalarField.H"
 #include "particleCloud.H"
-#include "clockTime.H"
+#include "responseTimeCheck.H"
+#include "fluidVoidFraction.H"
 #include "progressMeter.H"
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
 int main(int argc, char *argv[])
 {
@@ -34,30 +37,11 @@ int main(int argc, char *argv[])
     #include "setRootCase.H"
     #include "createTime.H"
     #include "createMesh.H"
-
     pimpleControl pimple(mesh);
-
     #include "createFields.H"
+    #include "createCoupling.H"
 
-    particleCloud cloud(mesh, coupling);
-
-    const scalar tStart = runTime.startTime().value();
-    const scalar tEnd = runTime.endTime().value();
-    clockTime wallClock;
-    progressMeter progress(tStart, tEnd);
-
-    // C_a of an addedMass model (its lower bound for Zuber), for the
-    // particle response time of couplingChecks.H
-    scalar addedMassCa = 0;
-    for (const entry& e : coupling.subDict("forceModels"))
-    {
-        if (e.isDict() && e.dict().getOrDefault<word>("type", "") == "addedMass")
-        {
-            addedMassCa = e.dict().getOrDefault<scalar>("Ca", 0.5);
-        }
-    }
-    bool responseTimeWarned = false;
-    scalar lastProgress = -GREAT;
+    // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
     Info<< "\nStarting time loop\n" << endl;
 
@@ -65,60 +49,36 @@ int main(int argc, char *argv[])
     {
         Info<< "Time = " << runTime.timeName() << nl;
 
-        if (coupling.couplingStep(runTime))
-        {
-            cloud.evolve(voidfraction, U, p, Ksl, KslUs, fExplicit);
-            clockTime checksClock;
-            cloud.report();
-            #include "couplingChecks.H"
-            cloud.timers().add(stageTimers::checks, checksClock.elapsedTime());
-        }
-        {
-            clockTime checksClock;
-            #include "fluidVoidFraction.H"
-            cloud.timers().add(stageTimers::checks, checksClock.elapsedTime());
-        }
+        #include "couple.H"
 
         if (coupling.solveFluid())
         {
-            clockTime fluidClock;
+            stageTimers::scope fluidSolve(cloud.timers(), stageTimers::fluid);
+
             #include "CourantNo.H"
+
+            // --- Pressure-velocity PIMPLE corrector loop
             while (pimple.loop())
             {
                 #include "UEqn.H"
 
+                // --- Pressure corrector loop
                 while (pimple.correct())
                 {
                     #include "pEqn.H"
                 }
             }
-            cloud.timers().add(stageTimers::fluid, fluidClock.elapsedTime());
         }
 
         runTime.write();
-        if (runTime.writeTime())
-        {
-            cloud.checkpoint();
-        }
+        cloud.write();
 
-        // Progress (read by cfddem.progress for the terminal): simulated
-        // time, share done, particles, wall time and time left, h:mm:ss
-        const scalar done = (runTime.value() - tStart)/max(tEnd - tStart, VSMALL);
-        const scalar elapsed = wallClock.elapsedTime();
-        if (elapsed - lastProgress < 5 && !runTime.writeTime() && runTime.run())
-        {
-            continue;
-        }
-        lastProgress = elapsed;
-        const scalar left = progress.secondsLeft(elapsed, runTime.value());
-        Info<< "Progress: t = " << runTime.value() << " s, "
-            << label(100*done + 1e-6) << " % done, particles " << cloud.engine().nGlobal()
-            << ", elapsed " << progressMeter::hms(elapsed)
-            << ", ETA " << progressMeter::hms(left)
-            << nl << endl;
+        progress.write(cloud.engine().nGlobal());
     }
 
-    cloud.summary(wallClock.elapsedTime());
+    cloud.summary(progress.elapsed());
+
     Info<< "End\n" << endl;
+
     return 0;
 }

@@ -50,6 +50,12 @@ Foam::scalar Foam::addedMassForce::coefficient(const scalar eps) const
 }
 
 
+Foam::scalar Foam::addedMassForce::apparentMassCoefficient() const
+{
+    return coefficient(1);
+}
+
+
 void Foam::addedMassForce::add(const particleSample& s, particleForce& f) const
 {
     const scalar mf = coefficient(s.eps)*control_.rhoFluid()*s.V;

@@ -44,6 +44,11 @@ public:
 
     unsigned needs() const override { return sampleDUDt; }
 
+    bool addsApparentMass() const override { return true; }
+
+    //- Ca (constant), the clear-fluid 0.5 (Zuber's grows with phi)
+    scalar apparentMassCoefficient() const override;
+
     //- The coefficient C_a at void fraction eps
     scalar coefficient(const scalar eps) const;
 };

@@ -9,10 +9,9 @@
     linear corrected or uncorrected, ddt Euler, a static mesh) they are
     computed in two passes over the faces with OpenFOAM's own discretisation,
     term for term: grad(U) is computed once and serves both DU/Dt and the
-    laplacian's non-orthogonal correction. fvc's operators made ten temporary
-    fields for the same and cost 0.47 ms a coupling step on the 1,890 cells
-    of chuteSlurry's small mesh (1.5 % of its run); these passes 0.15 ms.
-    Any other scheme selects fvc itself, so fvSchemes is always obeyed.
+    laplacian's non-orthogonal correction, where fvc's operators build ten
+    temporary fields for the same. Any other scheme selects fvc itself, so
+    fvSchemes is always obeyed.
 \*---------------------------------------------------------------------------*/
 
 #ifndef fluidDerivatives_H

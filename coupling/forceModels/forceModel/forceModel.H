@@ -82,6 +82,14 @@ public:
     //- A force between particle pairs rather than on single particles?
     virtual bool pairwise() const { return false; }
 
+    //- Does this model give the particle an apparent mass that the DEM
+    //  integrates with (particleForce::addedMass)?
+    virtual bool addsApparentMass() const { return false; }
+
+    //- The smallest apparent-mass coefficient C_a it uses (m_a = C_a rho_f
+    //  V_p): the particle response time's short-side estimate
+    virtual scalar apparentMassCoefficient() const { return 0; }
+
     //- Add pair forces among the given particles (pairwise models only)
     virtual void addPairForces
     (

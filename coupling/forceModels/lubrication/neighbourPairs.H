@@ -40,6 +40,17 @@ class neighbourPairs
     List<point> xs_;
     List<key> sortedBin_;
 
+    //- Bins per point at most (and never fewer bins than minBins allow)
+    static constexpr key maxBinsPerPoint = 8;
+    static constexpr key minBins = 64;
+
+    //- Bins along one axis at most (a key that cannot overflow)
+    static constexpr key maxBinsPerAxis = 1000000;
+
+    //- Relative growth of the bin size beyond the estimate, so that the
+    //  loop that fits the bins ends
+    static constexpr scalar binGrowth = 1e-3;
+
 public:
 
     //- Call visit(i, j, x[j] - x[i], |x[j] - x[i]|^2) for every pair of
@@ -58,7 +69,7 @@ public:
         }
 
         // Bins of size b >= h, at most 8 per point (and never overflowing)
-        const key maxBins = std::max(key(8)*n, key(64));
+        const key maxBins = std::max(maxBinsPerPoint*key(n), key(minBins));
         scalar b = h;
         key nb[3];
         for (;;)
@@ -67,11 +78,11 @@ public:
             for (direction c = 0; c < 3; ++c)
             {
                 const scalar cells = std::floor((hi[c] - lo[c])/b) + 1;
-                nb[c] = cells < 1e6 ? key(cells) : key(1000000);
+                nb[c] = cells < maxBinsPerAxis ? key(cells) : key(maxBinsPerAxis);
                 total *= nb[c];
             }
             if (total <= maxBins) break;
-            b *= std::cbrt(scalar(total)/scalar(maxBins)) + 1e-3;
+            b *= std::cbrt(scalar(total)/scalar(maxBins)) + binGrowth;
         }
         const key nBins = nb[0]*nb[1]*nb[2];
         auto binOf = [&](const point& p, const direction c)

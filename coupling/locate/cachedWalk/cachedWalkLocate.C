@@ -14,8 +14,7 @@ Foam::cachedWalkLocate::cachedWalkLocate
     const fvMesh& mesh
 )
 :
-    locateModel(dict, mesh),
-    maxSteps_(dict.getOrDefault<label>("maxWalkSteps", 8))
+    locateModel(dict, mesh)
 {}
 
 
@@ -46,7 +45,7 @@ Foam::label Foam::cachedWalkLocate::locate
     }
 
     label celli = hint;
-    for (label step = 0; step < maxSteps_; ++step)
+    for (label step = 0; step < maxWalkSteps_; ++step)
     {
         // Cross the face the point lies furthest beyond; when it lies
         // beyond none, that largest distance is minus its margin

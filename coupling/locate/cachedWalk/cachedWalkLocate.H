@@ -20,8 +20,6 @@ class cachedWalkLocate
 :
     public locateModel
 {
-    label maxSteps_;
-
 public:
 
     TypeName("cachedWalk");

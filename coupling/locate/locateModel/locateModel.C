@@ -6,15 +6,25 @@ namespace Foam
     defineRunTimeSelectionTable(locateModel, dictionary);
 }
 
+const Foam::label Foam::locateModel::defaultMaxWalkSteps;
+
 
 Foam::locateModel::locateModel(const dictionary& dict, const fvMesh& mesh)
 :
     mesh_(mesh),
     localBox_(mesh.points(), false),
-    planes_(mesh)
+    planes_(mesh),
+    maxWalkSteps_(dict.getOrDefault<label>("maxWalkSteps", defaultMaxWalkSteps))
 {
+    if (maxWalkSteps_ < 1)
+    {
+        FatalIOErrorInFunction(dict)
+            << "maxWalkSteps " << maxWalkSteps_ << " must be at least 1"
+            << exit(FatalIOError);
+    }
+
     // A small margin: points on the boundary must pass the box test
-    localBox_.inflate(1e-9);
+    localBox_.inflate(boxTolerance);
 
     // findCell needs the tet base points, whose first construction is a
     // collective operation: build them now on every rank, so that a later

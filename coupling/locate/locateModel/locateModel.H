@@ -33,12 +33,23 @@ protected:
     //- The cells' face planes, for the walk and the margins
     cellFacePlanes planes_;
 
+    //- Faces a walk crosses before it gives up and searches
+    //  (couplingProperties 'maxWalkSteps')
+    label maxWalkSteps_;
+
+    //- Relative inflation of the local box, so that points on the
+    //  boundary pass the box test
+    static constexpr scalar boxTolerance = 1e-9;
+
     //- Octree search in the local mesh, after a cheap box test
     label search(const point& p) const;
 
 public:
 
     TypeName("locateModel");
+
+    //- maxWalkSteps when the dictionary does not set it
+    static const label defaultMaxWalkSteps = 8;
 
     declareRunTimeSelectionTable
     (
@@ -73,6 +84,10 @@ public:
     const boundBox& localBox() const { return localBox_; }
 
     const cellFacePlanes& planes() const { return planes_; }
+
+    //- Faces a walk from a known cell crosses at most (this model's walk
+    //  and the walks of the void-fraction parts)
+    label maxWalkSteps() const { return maxWalkSteps_; }
 
     virtual word description() const = 0;
 };

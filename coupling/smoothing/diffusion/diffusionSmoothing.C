@@ -9,6 +9,16 @@ namespace Foam
     addToRunTimeSelectionTable(smoothingModel, diffusionSmoothing, dictionary);
 }
 
+namespace
+{
+    //- Values below this share of the field's largest are round-off tails
+    constexpr Foam::scalar roundOffShare = 1e-15;
+
+    //- Default tolerance of the implicit steps' solves
+    constexpr Foam::scalar defaultTolerance = 1e-10;
+    constexpr Foam::label defaultMaxIter = 1000;
+}
+
 
 Foam::diffusionSmoothing::diffusionSmoothing
 (
@@ -55,9 +65,9 @@ Foam::diffusionSmoothing::diffusionSmoothing
     // depositing (the momentum error); the sum of V f is restored exactly
     solverDict_.add("solver", word("PCG"));
     solverDict_.add("preconditioner", word("DIC"));
-    solverDict_.add("tolerance", 1e-10);
+    solverDict_.add("tolerance", defaultTolerance);
     solverDict_.add("relTol", 0.0);
-    solverDict_.add("maxIter", 1000);
+    solverDict_.add("maxIter", defaultMaxIter);
     if (dict.found("solver"))
     {
         solverDict_.merge(dict.subDict("solver"));
@@ -157,7 +167,7 @@ void Foam::diffusionSmoothing::smooth(scalarField& f) const
 
     // Diffusion reaches every cell: tails below round-off of the largest
     // value are dropped (denormal numbers slow every later operation)
-    const scalar cut = 1e-15*gMax(mag(x));
+    const scalar cut = roundOffShare*gMax(mag(x));
     forAll(x, c)
     {
         if (mag(x[c]) < cut) x[c] = 0;

@@ -149,7 +149,7 @@ Foam::scalar Foam::dividedVoidFraction::addParticle
     }
 
     const scalar w = 1.0/nParts;
-    const label maxSteps = 8;
+    const label maxSteps = locate_.maxWalkSteps();
     scalar margin = GREAT;
     for (label i = 0; i < nParts; ++i)
     {

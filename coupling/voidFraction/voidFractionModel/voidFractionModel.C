@@ -14,8 +14,8 @@ Foam::autoPtr<Foam::voidFractionModel> Foam::voidFractionModel::New
     const locateModel& locate
 )
 {
-    // Default: the cheapest within 1 % on every verification case of
-    // bench/RESULTS.md (settling, Ergun bed, fluidized bed)
+    // Default: the cheapest model that stays within 1 % on the settling
+    // sphere, the Ergun bed and the fluidized bed
     const word modelType
     (
         dict.getOrDefault<word>("voidFractionModel", "divided")
