@@ -24,6 +24,7 @@ import numpy as np
 
 from bench import peers, process, report
 from bench.process import RunError
+from cfddem import diagnostics
 from cfddem import ergun as ergun_bed  # the ergunBed lattice, as its test runs it
 from cfddem.caselayer import set_entries, set_entry
 from cfddem.closures import G, ergun_gradient
@@ -58,15 +59,26 @@ def run_solver(case: Path, ranks: int, solver: str = "vansDemFoam") -> dict:
 _NUM = r"([-+0-9.eE]+)"
 
 
-def timing_summary(log: str) -> dict:
-    """The 'Timing summary' block of vansDemFoam: stage -> seconds."""
-    m = re.search(r"Timing summary \(wall " + _NUM + r" s\):(.*?)DEM throughput: " + _NUM, log, re.S)
-    if not m:
-        raise RunError("no Timing summary in the log")
-    out = {"loop": float(m.group(1)), "throughput": float(m.group(3))}
-    for name, sec in re.findall(r"^\s+([A-Za-z ]+?): " + _NUM + r" s \(", m.group(2), re.M):
-        out[name.split(" (")[0].strip()] = float(sec)
-    out["coupling"] = float(re.search(r"coupling \(.*?\): " + _NUM, m.group(2)).group(1))
+# the timing summary's stage keys -> the names of the log's Timing summary (RESULTS.md's columns)
+STAGE_NAMES = {"DEM": "DEM", "locate": "locate", "exchange": "exchange",
+               "voidFraction": "void fraction", "forces": "forces", "pairs": "lubrication pairs",
+               "checks": "checks", "fluid": "fluid solve"}
+
+
+def timing_summary(case: Path) -> dict:
+    """vansDemFoam's timing summary of a case (postProcessing/coupling/<start>/timing.json,
+    rank 0's totals): stage -> seconds, 'loop' (the time loop's wall time), 'throughput'
+    (DEM particle-steps/s), 'coupling', and 'smoothing' when the run smoothed."""
+    try:
+        t = diagnostics.timing(case)
+    except FileNotFoundError as e:
+        raise RunError(str(e)) from e
+    out = {"loop": t["wallTime"], "throughput": t["demThroughput"],
+           "coupling": t["coupling"]["seconds"]}
+    for key, s in t["stages"].items():
+        out[STAGE_NAMES.get(key, key)] = s["seconds"]
+    if "smoothing" in t:
+        out["smoothing"] = t["smoothing"]["seconds"]
     return out
 
 
@@ -102,7 +114,7 @@ def settling_run(work: Path, tag: str, dt, spc, n, model, drag, ranks) -> dict:
     res = run_solver(case, ranks)
     data = np.loadtxt(case / "dem/out/particle.txt")
     term, hist = settling_errors(data[:, 0], -data[:, 1], settle_ref())
-    ts = timing_summary(res["log"])
+    ts = timing_summary(case)
     return dict(case="settling", knob=None, dt=dt, spc=spc, cells_per_d=s["d"] * n / s["W"],
                 model=model, drag=drag, ranks=ranks, error=hist, terminal_error=term,
                 loop=ts["loop"], wall=res["wall"], rss=res["rss"])
@@ -190,7 +202,7 @@ def ergun_run(work: Path, tag: str, nx, model, drag, ranks, U) -> dict:
     z = (np.arange(nz) + 0.5) * e.L / nz
     dp_sim = -np.polyfit(z, pz, 1)[0] * e.RHO * e.L
     dp_ref = ergun_gradient(U, e.EPS, e.D, e.RHO, e.NU) * e.L
-    ts = timing_summary(res["log"])
+    ts = timing_summary(case)
     return dict(case="ergun", knob=None, dt=None, spc=None, cells_per_d=e.D * nx / e.W,
                 model=model, drag=drag, ranks=ranks, error=abs(dp_sim - dp_ref) / dp_ref,
                 dp_sim=dp_sim, dp_ref=dp_ref, loop=ts["loop"], wall=res["wall"], rss=res["rss"])
@@ -246,7 +258,7 @@ def fluidbed_run(work: Path, tag: str, dt, spc, nx, model, drag, ranks, t_end=0.
     case = fluidbed_case(work, tag, dt, spc, nx, model, drag, t_end)
     res = run_solver(case, ranks)
     r = fluidbed_evaluate(case, t_from=t_from, dt_dem=dt, **FB)
-    ts = timing_summary(res["log"])
+    ts = timing_summary(case)
     return dict(case="fluidbed", knob=None, dt=dt, spc=spc, cells_per_d=FB["d"] * nx / FB["width"],
                 model=model, drag=drag, ranks=ranks, error=r["dp_error"], dp_fr=r["dp_fr"],
                 dp_theory=r["dp_theory"], dp_sem=r["dp_sem"], eps_bed=r["eps_bed"],
@@ -285,12 +297,12 @@ def fluidbed_stages(work: Path, quick: bool) -> list[dict]:
         case = fluidbed_case(work, tag, 1e-5, spc, nx, "divided", FB_BASE["drag"], t_end,
                              W=W, L=L, zhi=zhi)
         res = run_solver(case, 1)
-        ts = timing_summary(res["log"])
-        n = [float(x) for x in re.findall(r"Coupling: particles (\d+)", res["log"])]
-        built = [float(x) for x in re.findall(r"kernels rebuilt (\d+)", res["log"])]
+        ts = timing_summary(case)
+        steps = diagnostics.table(case)
+        n = steps["particles"]
         rows.append(dict(spc=spc, dt=1e-5, particles=int(n[-1]), cells=nx * nx * round(nx * L / W),
                          steps=round(t_end / 1e-5), timing=ts, wall=res["wall"], rss=res["rss"],
-                         reused=1 - sum(built) / max(sum(n), 1)))
+                         reused=sum(steps["reused"]) / max(sum(n), 1)))
     return rows
 
 
@@ -305,11 +317,12 @@ def chute_stages(work: Path, quick: bool) -> dict:
     preset.write_text(text)
     res = timed(["./Allrun", "small"], case, "log.Allrun", timeout=1800)
     log = (case / "log.vansDemFoam").read_text()
-    n = [int(x) for x in re.findall(r"Coupling: particles (\d+)", log)]
-    built = [int(x) for x in re.findall(r"kernels rebuilt (\d+)", log)]
+    steps = diagnostics.table(case)
+    n = steps["particles"]
     spc = int(re.search(r"= (\d+) DEM steps of", log).group(1))
-    return dict(t_end=t_end, particles=n[-1] if n else 0, spc=spc, timing=timing_summary(log),
-                wall=res["wall"], reused=1 - sum(built) / max(sum(n), 1))
+    return dict(t_end=t_end, particles=int(n[-1]) if len(n) else 0, spc=spc,
+                timing=timing_summary(case), wall=res["wall"],
+                reused=sum(steps["reused"]) / max(sum(n), 1))
 
 
 # the chute's walls: the same dry chute and inflow with its walls as they were (every wall an STL
@@ -350,12 +363,11 @@ def chute_walls(work: Path, quick: bool) -> list[dict]:
                 cp.write_text(re.sub(r'input\s+"[^"]*";', 'input "dem/in.before.liggghts";',
                                      cp.read_text()))
             res = timed(["./Allrun", "small"], case, "log.Allrun", timeout=1800)
-            log = (case / "log.vansDemFoam").read_text()
-            ts = timing_summary(log)
+            ts = timing_summary(case)
             beads = len(np.loadtxt(sorted((case / "dem/out").glob("dump.*.liggghts"),
                                           key=lambda f: int(f.name.split(".")[1]))[-1],
                                    skiprows=9, ndmin=2))
-            atoms = int(re.findall(r"DEM: atoms (\d+)", log)[-1])
+            atoms = int(diagnostics.table(case)["demAtoms"][-1])
             row = dict(variant=label, t_end=t_end, dem_s=ts["DEM"], loop_s=ts["loop"],
                        beads=beads, atoms=atoms, wall=res["wall"])
             if label not in best or row["dem_s"] < best[label]["dem_s"]:
@@ -486,9 +498,9 @@ def bed_run(work: Path, nlat, layers=10, cell_d=2.0, spc=50, model="divided", nc
     tag = f"bed-{nlat}-{layers}-{cell_d}-{spc}-{model}-{ncoupl}-np{ranks}-r{repeat}"
     case = bed_case(work, tag, nlat, layers, cell_d, spc, model, ncoupl)
     res = run_solver(case, ranks)
-    ts = timing_summary(res["log"])
+    ts = timing_summary(case)
     W, H, nx, nz = bed_geometry(nlat, layers, cell_d)
-    natoms = int(re.findall(r"of DEM atoms (\d+)", res["log"])[-1])
+    natoms = int(diagnostics.table(case)["demAtoms"][-1])
     out = dict(nlat=nlat, layers=layers, cell_d=cell_d, spc=spc, model=model, ncoupl=ncoupl,
                ranks=ranks, particles=natoms, cells=nx * nx * nz, steps=spc * ncoupl,
                wall=res["wall"], rss=res["rss"], timing=ts, case=f"{case.parent.name}/{case.name}")   # relative: no machine paths in results

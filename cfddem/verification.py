@@ -28,16 +28,22 @@ from __future__ import annotations
 
 import argparse
 import csv
-import re
 from pathlib import Path
 from typing import Callable, Sequence
 
 import numpy as np
 
+from . import diagnostics
 from .closures import ergun_gradient
 from .ergun import lattice_void_fraction
-from .fluidbed import (bed_void_fraction, buoyant_weight_per_area, evaluate,
-                       read_bed_height, read_inlet_pressure, richardson_zaki)
+from .fluidbed import (
+    bed_void_fraction,
+    buoyant_weight_per_area,
+    evaluate,
+    read_bed_height,
+    read_inlet_pressure,
+    richardson_zaki,
+)
 from .lubrication import approach_speed
 from .settling import schiller_naumann_ode, settling_errors
 from .tables import write_table
@@ -170,11 +176,11 @@ def lubrication_pair(case: Path, out: Path) -> dict[str, object]:
 
 
 def _particle_count(case: Path) -> int:
-    """The DEM's particle count, the last one the solver logged."""
-    counts = re.findall(r"of DEM atoms\s+(\d+)", (case / "log.vansDemFoam").read_text())
-    if not counts:
-        raise ValueError(f"{case}/log.vansDemFoam: no 'of DEM atoms' line")
-    return int(counts[-1])
+    """The DEM's particle count at the last coupling step (libcoupling's diagnostics table)."""
+    atoms = diagnostics.table(case)["demAtoms"]
+    if not len(atoms):
+        raise ValueError(f"{diagnostics.root(case)}: no coupling step in the table")
+    return int(atoms[-1])
 
 
 def fluidized_bed(case: Path, out: Path) -> dict[str, object]:

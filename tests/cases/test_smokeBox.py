@@ -9,7 +9,8 @@ import re
 
 import pytest
 
-from cfddem.foamcase import copy_case, log_numbers, run
+from cfddem import diagnostics
+from cfddem.foamcase import copy_case, run
 from vtkfiles import check_against_dumps
 
 
@@ -24,13 +25,13 @@ def test_smoke_coupled_chain(tmp_path, ranks, grid):
     out = run(["./Allrun"] + (["parallel"] if ranks > 1 else []), cwd=case).stdout
     assert "results in" in out
     log = (case / "log.vansDemFoam").read_text()
-    held = log_numbers(log, "Coupling: particles")
-    atoms = log_numbers(log, "of DEM atoms")
+    steps = diagnostics.table(case)
+    held, atoms = steps["particles"], steps["demAtoms"]
     assert len(held) == 10, "one coupling step per CFD step expected"
     # every DEM atom was located in exactly one cell of one rank
     assert held[-1] == atoms[-1] and 250 <= atoms[-1] <= 300
-    assert max(log_numbers(log, "volume error")) < 1e-12
-    assert max(log_numbers(log, "momentum error")) < 1e-12
+    assert max(steps["volumeError"]) < 1e-12
+    assert max(steps["momentumError"]) < 1e-12
     assert (case / "dem/out/dump.500.liggghts").is_file()
     # ParaView: the fluid's smokeBox.foam, the dumps' particles at step x dem/timeStep (2e-6 s)
     assert (case / "smokeBox.foam").is_file()
@@ -40,7 +41,7 @@ def test_smoke_coupled_chain(tmp_path, ranks, grid):
     assert fluid == pytest.approx([0, 5e-4, 1e-3])
     assert [t for t, _ in frames] == pytest.approx(fluid, abs=1e-12)   # the fluid's instants
     assert "particlevtk: 3 frame(s) converted" in out
-    misfits = log_numbers(log, "misfits routed")
+    misfits = steps["misfits"]
     if grid:
         assert min(misfits[1:]) > 0.2 * atoms[-1]
     assert "End" in log

@@ -1,7 +1,7 @@
 """Void fraction conserves particle volume: sum of pi d^3/6 over the particles
 equals sum of (1 - eps) V over the cells, to 1e-12, for each void-fraction
-model, serial and on 2 ranks. Checked twice: libcoupling's own figure in the
-log, and independently from the written eps field and the DEM atom count
+model, serial and on 2 ranks. Checked twice: libcoupling's own figure in its
+diagnostics table, and independently from the written eps field and the DEM atom count
 (prescribed fluid, no fluid forces: the particles fall freely; a tiny floor
 so that no cell is clipped; bigParticle with radiusFactor 1.25 so that its
 staircase over 0.625 mm cells; 150 particles does not fill a cell beyond the particle)."""
@@ -13,7 +13,8 @@ import numpy as np
 import pytest
 from foamlib import FoamFieldFile
 
-from cfddem.foamcase import copy_case, log_numbers, run, set_entry, set_entries
+from cfddem import diagnostics
+from cfddem.foamcase import copy_case, run, set_entries, set_entry
 
 D = 1e-3
 BOX = 0.01 * 0.01 * 0.02
@@ -41,15 +42,17 @@ def test_particle_volume_conserved(tmp_path, row):
     set_entry(case, "system/controlDict", "writePrecision", 17)
     run(["./Allrun"] + (["parallel"] if ranks > 1 else []), cwd=case)
 
-    log = (case / "log.vansDemFoam").read_text()
-    assert max(log_numbers(log, "volume error")) < 1e-12
-    atoms = log_numbers(log, "of DEM atoms")
-    assert atoms[-1] == atoms[1] == log_numbers(log, "Coupling: particles")[-1]
+    steps = diagnostics.table(case)
+    assert max(steps["volumeError"]) < 1e-12
+    atoms = steps["demAtoms"]
+    assert atoms[-1] == atoms[1] == steps["particles"][-1]
     if not independent:
         return
-    assert log_numbers(log, "floored cells")[-1] == 0
+    assert steps["flooredCells"][-1] == 0
 
     eps = np.asarray(FoamFieldFile(case / "0.001/voidfraction").internal_field, float)
+    # the table's smallest eps is the written field's (the last coupling step's)
+    assert steps["epsMin"][-1] == pytest.approx(eps.min(), rel=1e-9)
     n = atoms[-1]
     v_particles = n * math.pi / 6 * D**3
     v_solid = np.sum(1 - eps) * BOX / eps.size

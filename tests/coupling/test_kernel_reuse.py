@@ -12,7 +12,8 @@ from pathlib import Path
 
 import pytest
 
-from cfddem.foamcase import copy_case, log_numbers, run, set_entry
+from cfddem import diagnostics
+from cfddem.foamcase import copy_case, run, set_entry
 
 HARD = Path(__file__).resolve().parents[1] / "solvers" / "hardCases" / "column"
 CP = "constant/couplingProperties"
@@ -69,14 +70,13 @@ def test_reuse_is_exact(tmp_path, name, base, edits, args, end, final):
         with open(case / CP, "a") as f:
             f.write(f"\nreuseKernels {reuse};\n")
         run(["./Allrun", *args], cwd=case, timeout=300)
-        logs[reuse] = (case, (case / "log.vansDemFoam").read_text())
+        logs[reuse] = (case, diagnostics.table(case))
 
-    (cached, log_c), (rebuilt, log_r) = logs["true"], logs["false"]
-    n = log_numbers(log_c, "Coupling: particles")
-    built_c = log_numbers(log_c, "kernels rebuilt")
-    built_r = log_numbers(log_r, "kernels rebuilt")
-    assert built_r == n, "reuseKernels false must rebuild every kernel at every step"
-    reused = 1 - sum(built_c) / sum(n)
+    (cached, steps_c), (rebuilt, steps_r) = logs["true"], logs["false"]
+    n = steps_c["particles"]
+    assert list(steps_r["particles"]) == list(n)
+    assert not any(steps_r["reused"]), "reuseKernels false must rebuild every kernel at every step"
+    reused = sum(steps_c["reused"]) / sum(n)
     print(f"{name}: {int(max(n))} particles, kernels reused {100 * reused:.1f} % of "
           f"particle-steps")
     assert reused > 0.1, "the cache never reused a kernel"

@@ -11,9 +11,10 @@ import numpy as np
 import pytest
 from foamlib import FoamFieldFile
 
-from cfddem.foamcase import copy_case, log_numbers, run, set_entry, set_entries
+from cfddem import diagnostics
 from cfddem.closures import ergun_gradient
-from cfddem.ergun import D, EPS, L, N_LAT, N_LAYERS, NU, RHO, W
+from cfddem.ergun import EPS, N_LAT, N_LAYERS, NU, RHO, D, L, W
+from cfddem.foamcase import copy_case, run, set_entries, set_entry
 
 TOL = 0.02
 
@@ -42,9 +43,9 @@ def test_ergun_pressure_drop(tmp_path, row):
     set_entry(case, "system/controlDict", "writePrecision", 15)
     run(["./Allrun"] + (["parallel"] if ranks > 1 else []), cwd=case)
 
-    log = (case / "log.vansDemFoam").read_text()
-    assert log_numbers(log, "of DEM atoms")[-1] == N_LAYERS * N_LAT**2
-    assert log_numbers(log, "volume error")[-1] < 1e-12
+    steps = diagnostics.table(case)
+    assert steps["demAtoms"][-1] == steps["particles"][-1] == N_LAYERS * N_LAT**2
+    assert steps["volumeError"][-1] < 1e-12
 
     p = np.asarray(FoamFieldFile(case / "0.03/p").internal_field, float)
     eps = np.asarray(FoamFieldFile(case / "0.03/voidfraction").internal_field, float)

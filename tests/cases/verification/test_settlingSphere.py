@@ -9,7 +9,8 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from cfddem.foamcase import copy_case, log_numbers, run, set_entry, set_entries
+from cfddem import diagnostics
+from cfddem.foamcase import copy_case, run, set_entries, set_entry
 from cfddem.settling import schiller_naumann_ode
 
 # name, d [m], rho_p, rho_f, nu, column height H, end time, DEM dt, steps per coupling,
@@ -47,11 +48,11 @@ def test_settling_velocity(tmp_path, row):
     set_entry(case, "system/controlDict", "writeInterval", t_end)
     run(["./Allrun"] + (["parallel"] if ranks > 1 else []), cwd=case)
 
-    log = (case / "log.vansDemFoam").read_text()
-    assert log_numbers(log, "of DEM atoms")[-1] == 1, "the sphere left the mesh"
-    assert log_numbers(log, "Coupling: particles")[-1] == 1
+    steps = diagnostics.table(case)
+    assert steps["demAtoms"][-1] == 1, "the sphere left the mesh"
+    assert steps["particles"][-1] == 1
     if grid:
-        assert max(log_numbers(log, "misfits routed")) == 1, "the exchange was not exercised"
+        assert max(steps["misfits"]) == 1, "the exchange was not exercised"
     data = np.loadtxt(case / "dem/out/particle.txt")
     t_sim, v_sim = data[:, 0], -data[:, 1]
 

@@ -8,7 +8,8 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from cfddem.foamcase import copy_case, log_numbers, run, set_entry
+from cfddem import diagnostics
+from cfddem.foamcase import copy_case, run, set_entry
 from cfddem.lubrication import approach_speed
 
 D, RHO_P, RHO_F, NU = 1e-3, 2500.0, 1000.0, 1e-5
@@ -41,5 +42,6 @@ def test_head_on_approach(tmp_path, row):
           f"final speed {v[-1]:.3e} (analytic {v_ref[-1]:.3e}), max error {err:.2e} v0")
     assert err < 0.05
     assert h.min() > 0, "the spheres touched"
-    log = (case / "log.vansDemFoam").read_text()
-    assert log_numbers(log, "pairs")  # the cost of the pair force is reported
+    # the cost of the pair force is reported, at every coupling step
+    pairs = diagnostics.table(case)["pairs"]
+    assert len(pairs) > 0 and all(pairs > 0)
