@@ -3,7 +3,12 @@ run again and again, with a watchdog that dumps the stacks of every rank (gdb) w
 log stops growing, then ends the run. Looks for the rare stall seen once in bench (a 2-rank bed
 that stopped printing at 67 %); run it beside other load, which is when it showed.
 
-    python -m bench.soak --runs 30 --out /tmp/soak [--stall 120] [--end 0.1] [--binaries DIR]
+    python -m bench.soak --runs 30 --out /tmp/soak [--stall 120] [--end 0.1]
+
+It soaks the build of the project it is run from (every Allrun sources that project's
+etc/bashrc again, so an environment set from outside does not reach the solver): to soak a
+fixed build while the checkout is being rebuilt, run it from a snapshot of the project with
+its own build/user.
 
 Writes <out>/soak.csv (one row a run), <out>/soak.json (the counts) and, for a stalled run,
 <out>/stacks-<run>-<pid>.txt.
@@ -86,24 +91,12 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--stall", type=float, default=120.0,
                     help="seconds without a new log line that count as a stall")
     ap.add_argument("--timeout", type=float, default=900.0, help="seconds a run may take")
-    ap.add_argument("--binaries", type=Path,
-                    help="a folder with bin/ and lib/ (vansDemFoam, libcoupling) to soak "
-                         "instead of the build's, e.g. a copy kept while the checkout rebuilds")
     args = ap.parse_args(argv)
     if shutil.which("gdb") is None:
         print("soak: gdb is not installed (the watchdog dumps the ranks' stacks with it)",
               file=sys.stderr)
         return 2
     env = project_env()
-    if args.binaries:
-        b = args.binaries.resolve()
-        for sub in ("bin/vansDemFoam", "lib/libcoupling.so"):
-            if not (b / sub).is_file():
-                print(f"soak: --binaries {b} has no {sub}", file=sys.stderr)
-                return 2
-        env.update(FOAM_USER_APPBIN=str(b / "bin"), FOAM_USER_LIBBIN=str(b / "lib"),
-                   PATH=f"{b / 'bin'}:{env['PATH']}",
-                   LD_LIBRARY_PATH=f"{b / 'lib'}:{env.get('LD_LIBRARY_PATH', '')}")
     args.out.mkdir(parents=True, exist_ok=True)
     work = args.out / "work"
     rows = []
@@ -128,7 +121,7 @@ def main(argv: list[str] | None = None) -> int:
                    wall_s_mean=round(sum(r["wall_s"] for r in rows) / len(rows), 1),
                    load1_mean=round(sum(r["load1"] for r in rows) / len(rows), 2),
                    end_time=args.end, ranks=2, stall_s=args.stall,
-                   binaries=str(args.binaries) if args.binaries else "build")
+                   project=str(project_env()["CFDDEM_PROJECT"]))
     (args.out / "soak.json").write_text(json.dumps(summary, indent=2) + "\n")
     print(json.dumps(summary))
     return 0 if summary["stalled"] == 0 and summary["failed"] == 0 else 1
