@@ -200,7 +200,11 @@ def test_chute_hook(tmp_path, preset, films):
                         f'cd "{case}" && chuteAnimate'], capture_output=True, text=True,
                        env=env, timeout=120)
     assert r.returncode == 0, r.stderr
-    gif = case / "post/particles.gif"
-    assert gif.exists() == films
+    fmt = "mp4" if shutil.which("ffmpeg") else "gif"       # --format auto
+    film = case / f"post/particles.{fmt}"
+    assert film.exists() == films
+    assert not (case / f"post/particles.{'gif' if fmt == 'mp4' else 'mp4'}").exists()
     if films:
-        assert _gif_frames(gif) == 40 and "40 frame(s)" in r.stdout
+        assert "40 frame(s)" in r.stdout
+        if fmt == "gif":
+            assert _gif_frames(film) == 40
