@@ -1,22 +1,32 @@
 #!/bin/bash
-# The paper preset on a cluster: Table 1 at full size (about 3.5e5 beads, 8 s, 3.2e5 steps).
-#   sbatch slurm.sh            (submit again to continue: the run goes on from its latest
-#                               complete checkpoint, dem/restart/<time>.complete)
-# One MPI job holds OpenFOAM and LIGGGHTS on the same ranks: ntasks = numberOfSubdomains of
-# the preset's decomposeParDict, cut along the stream (simple, n (1 1 N)); the DEM input takes
-# the same grid (processors ${procs_x} ${procs_y} ${procs_z}), so both cut at the same planes.
-#SBATCH --job-name=chuteDry-paper
+# This case on a cluster, as a SLURM job, submitted from any folder:
+#   sbatch [sbatch options] cases/chuteDry/slurm.sh [paper|small|<preset file>] [--run-dir DIR]
+# paper (the default): Table 1 at full size (about 3.5e5 beads, 8 s, 3.2e5 steps).
+# The run goes to its own folder, DIR or $CFDDEM_RUNS/chuteDry-<preset> (etc/site.sh; on a
+# cluster, scratch space): a copy of this case, with the job's log log.slurm-<job id>.
+# The environment (modules, OpenFOAM, LIGGGHTS, MPI) is etc/site.sh's; the ranks start with
+# srun. --ntasks = numberOfSubdomains of the preset (here: 16; small: 2): one MPI job holds
+# OpenFOAM and LIGGGHTS on the same ranks, both cut along the stream at the same planes.
+# Ten minutes before the time limit SLURM signals the job (--signal): the solver writes a
+# checkpoint (time folder + dem/restart/<time>.complete) and stops, and the job resubmits
+# itself to continue from it (at most CFDDEM_MAX_RESUBMITS times). Submitting the same
+# command again also continues; a complete run is left as it is.
+#SBATCH --job-name=chuteDry
 #SBATCH --ntasks=16
 #SBATCH --cpus-per-task=1
 #SBATCH --time=12:00:00
-#SBATCH --output=log.slurm-%j
-cd "${SLURM_SUBMIT_DIR:-${0%/*}}" || exit 1
-set -o pipefail
-n=$(sed -n 's/^ *numberOfSubdomains *\([0-9]*\);.*/\1/p' presets/paper | head -1)
-if [ -n "$SLURM_NTASKS" ] && [ "$SLURM_NTASKS" != "$n" ]; then
-    echo "slurm.sh: --ntasks=$SLURM_NTASKS but presets/paper decomposes into $n" >&2
-    exit 1
-fi
-# the project's environment, then the case's own Allrun (preset, mesh, decomposePar once,
-# mpirun -np $n vansDemFoam -parallel, reconstructPar, post-processing)
-./Allrun paper parallel
+#SBATCH --signal=B:USR1@600
+#SBATCH --output=%x-%j.out
+
+# this script's folder, not the one sbatch was called in (SLURM runs a copy of the script
+# from its spool folder: the submitted path is in the job's record)
+self=$0
+[ -n "$SLURM_JOB_ID" ] && self=$(scontrol show job -o "$SLURM_JOB_ID" | sed -n '/ Command=/{s/.* Command=\([^ ]*\).*/\1/p;q}')
+here=$(cd "${self%/*}" && pwd) || exit 1
+project=$here/../..
+[ -f "$project/etc/slurmFunctions" ] || project=${CFDDEM_PROJECT:?a copy of the case: set CFDDEM_PROJECT}
+. "$project/etc/caseFunctions" || exit 1
+. "$CFDDEM_PROJECT/etc/slurmFunctions" || exit 1
+. "$CFDDEM_PROJECT/cases/chuteShared/chuteFunctions" || exit 1
+
+chuteJob "$self" paper "$@"
