@@ -426,7 +426,7 @@ lattice         sc ${s} origin 0.5 0.5 0.5
 region          bed block ${mesh_xmin} ${mesh_xmax} ${mesh_ymin} ${mesh_ymax} ${mesh_zmin} $(v_mesh_zmin+v_nLayers*v_s) units box
 create_atoms    1 region bed units box
 set             group all diameter ${dp} density ${rhop}
-"""
+"""  # noqa: E501 (a LIGGGHTS input: one command a line)
 
 
 def bed_geometry(nlat: int, layers: int, cell_d: float):
@@ -456,7 +456,7 @@ def bed_case(work: Path, tag: str, nlat, layers, cell_d, spc, model, ncoupl) -> 
 vertices ( (0 0 0) ({W!r} 0 0) ({W!r} {W!r} 0) (0 {W!r} 0) (0 0 {H!r}) ({W!r} 0 {H!r}) ({W!r} {W!r} {H!r}) (0 {W!r} {H!r}) );
 blocks ( hex (0 1 2 3 4 5 6 7) ({nx} {nx} {nz}) simpleGrading (1 1 1) );
 boundary ( walls {{ type wall; faces ( (0 3 2 1) (4 5 6 7) (0 4 7 3) (2 6 5 1) (1 5 4 0) (3 7 6 2) ); }} );
-""")
+""")  # noqa: E501 (a blockMeshDict: one entry a line)
     (case / "dem/insert.liggghts").write_text(INSERT)
     # the bed's void fraction as the initial field (the solver reads 0/voidfraction
     # if present), so the fluid does not have to be displaced by the bed appearing:
@@ -503,7 +503,8 @@ def bed_run(work: Path, nlat, layers=10, cell_d=2.0, spc=50, model="divided", nc
     natoms = int(diagnostics.table(case)["demAtoms"][-1])
     out = dict(nlat=nlat, layers=layers, cell_d=cell_d, spc=spc, model=model, ncoupl=ncoupl,
                ranks=ranks, particles=natoms, cells=nx * nx * nz, steps=spc * ncoupl,
-               wall=res["wall"], rss=res["rss"], timing=ts, case=f"{case.parent.name}/{case.name}")   # relative: no machine paths in results
+               # relative: no machine paths in results
+               wall=res["wall"], rss=res["rss"], timing=ts, case=f"{case.parent.name}/{case.name}")
     _BED_CACHE[key] = out
     return out
 
@@ -530,8 +531,8 @@ def liggghts_alone(work: Path, nlat, layers=10, cell_d=2.0, spc=50, ncoupl=20,
     res = timed(args, case, "out.alone")
     log = (case / "log.alone").read_text()
     loops = re.findall(r"Loop time of " + _NUM + r" on \d+ procs for (\d+) steps with (\d+) atoms", log)
-    loop = sum(float(l[0]) for l in loops)
-    steps = sum(int(l[1]) for l in loops)
+    loop = sum(float(row[0]) for row in loops)
+    steps = sum(int(row[1]) for row in loops)
     atoms = int(loops[-1][2])
     out = dict(loop=loop, steps=steps, atoms=atoms, throughput=steps * atoms / loop,
                wall=res["wall"], rss=res["rss"])
@@ -622,7 +623,10 @@ def main(argv=None) -> int:
     R: dict = {"quick": args.quick, "machine": machine_info(),
                "command": "bench/run" + (" --quick" if args.quick else "")
                + (f" --out {args.out}" if args.out.resolve() != (ROOT / "bench").resolve() else "")}
-    stamp = lambda msg: print(f"[{time.perf_counter() - t_start:7.1f} s] {msg}", flush=True)
+
+    def stamp(msg):
+        print(f"[{time.perf_counter() - t_start:7.1f} s] {msg}", flush=True)
+
     q = args.quick
 
     def safe_run(label, fn, *a, **k):
@@ -687,7 +691,8 @@ def main(argv=None) -> int:
             return fn(*a, **k)
         except RunError as e:
             m = re.search(r"FATAL (?:IO )?ERROR:\s*\n(.*)", str(e))
-            R["failures"].append((label, report.relative((m.group(1) if m else str(e).splitlines()[0])[:200])))
+            why = (m.group(1) if m else str(e).splitlines()[0])[:200]
+            R["failures"].append((label, report.relative(why)))
             print(f"  {label} failed", flush=True)
             return None
 

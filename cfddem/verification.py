@@ -17,8 +17,8 @@ dictionaries, the references are the functions the tests use:
   over t ≥ 0.2 s (the second half of a shorter run);
   ``t [s]``, ``dP_run [Pa]``, ``dP_reference [Pa]``, ``eps_run``, ``eps_reference``.
 * ``confinedSphere``: each run of ``run/results.txt`` against the reference the Allrun wrote
-  there, Haberman–Sayre or the standard drag curve (:mod:`cfddem.dragcoefficient`); ``regime``, ``method``, ``n``, ``cells``,
-  ``Cd_run``, ``Cd_reference``, ``error``.
+  there, Haberman–Sayre or the standard drag curve (:mod:`cfddem.dragcoefficient`); ``regime``,
+  ``method``, ``n``, ``cells``, ``Cd_run``, ``Cd_reference``, ``error``.
 
 Written to ``post/verification.csv`` (``run/`` for confinedSphere), the summary as ``# key:
 value`` lines above the columns, and ``verification.png`` beside it; the summary is printed.
@@ -28,8 +28,8 @@ from __future__ import annotations
 
 import argparse
 import csv
+from collections.abc import Callable, Sequence
 from pathlib import Path
-from typing import Callable, Sequence
 
 import numpy as np
 
