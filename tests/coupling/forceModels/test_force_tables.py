@@ -59,6 +59,10 @@ def write_case(case, model, extra, samples):
     (case / "system/controlDict").write_text(head % "controlDict" + (
         "application forceModelTable; startFrom startTime; startTime 0; stopAt endTime;"
         " endTime 1; deltaT 1e-3; writeControl timeStep; writeInterval 1;\n"))
+    # couplingControl (which the app builds) reads the case's gravity, constant/g
+    (case / "constant/g").write_text(
+        "FoamFile { version 2.0; format ascii; class uniformDimensionedVectorField; object g; }\n"
+        f"dimensions [0 1 -2 0 0 0 0]; value (0 0 {-G!r});\n")
     (case / "constant/transportProperties").write_text(
         head % "transportProperties" + f"transportModel Newtonian; nu {NU}; rho {RHO};\n")
     (case / "constant/couplingProperties").write_text(head % "couplingProperties" + (
