@@ -372,10 +372,10 @@ void Foam::liggghtsEngine::defineVariables
                 }
             }
             FatalIOErrorInFunction(*varsPtr)
-                << "dem/variables/" << key << ": a LIGGGHTS variable is one number"
-                << " or one word or quoted string (a file name) without '\"',"
-                << " (quote a file name with '/': \"dir/file\"), not "
-                << (is ? Foam::name(is->size()) + " tokens" : word("a dictionary"))
+                << "dem/variables/" << key << ": a LIGGGHTS variable is one number,"
+                << " or one word or quoted string without '\"' (a file name; quote"
+                << " one with '/': \"dir/file\"), not "
+                << (is ? (Foam::name(is->size()) + " tokens").c_str() : "a dictionary")
                 << exit(FatalIOError);
         }
         // LIGGGHTS refuses a modulus outside [5e6, 1e9] Pa unless told
