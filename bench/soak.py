@@ -20,6 +20,7 @@ import csv
 import json
 import os
 import shutil
+import signal
 import subprocess
 import sys
 import time
@@ -60,6 +61,22 @@ def soak_one(case: Path, env: dict[str, str], stall: float, timeout: float, out:
     t0 = time.monotonic()
     proc = subprocess.Popen(["./Allrun", "parallel"], cwd=case, env=env, start_new_session=True,
                             stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    stalled, stacks = False, []
+    try:
+        stalled, stacks = _watch(proc, log, stall, timeout, out, run, t0)
+    finally:
+        # the soak itself stopped (SIGTERM, ^C): its run must not live on, spinning in MPI
+        if proc.poll() is None:
+            kill_tree(proc.pid)
+    proc.wait()
+    text = log.read_text(errors="replace") if log.is_file() else ""
+    return dict(run=run, rc=proc.returncode, wall_s=round(time.monotonic() - t0, 1),
+                stalled=stalled, finished="\nEnd\n" in text, steps=text.count("\nTime = "),
+                stacks=" ".join(f.name for f in stacks))
+
+
+def _watch(proc, log: Path, stall: float, timeout: float, out: Path, run: int,
+           t0: float) -> tuple[bool, list[Path]]:
     size, seen, stalled, stacks = -1, time.monotonic(), False, []
     while proc.poll() is None:
         time.sleep(POLL)
@@ -75,14 +92,15 @@ def soak_one(case: Path, env: dict[str, str], stall: float, timeout: float, out:
         if now - t0 > timeout:
             kill_tree(proc.pid)
             break
-    proc.wait()
-    text = log.read_text(errors="replace") if log.is_file() else ""
-    return dict(run=run, rc=proc.returncode, wall_s=round(time.monotonic() - t0, 1),
-                stalled=stalled, finished="\nEnd\n" in text, steps=text.count("\nTime = "),
-                stacks=" ".join(f.name for f in stacks))
+    return stalled, stacks
+
+
+def _terminate(signum, frame):
+    raise SystemExit(128 + signum)
 
 
 def main(argv: list[str] | None = None) -> int:
+    signal.signal(signal.SIGTERM, _terminate)
     ap = argparse.ArgumentParser(prog="python -m bench.soak", description=__doc__,
                                  formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--runs", type=int, default=30)
