@@ -610,12 +610,18 @@ def main(argv=None) -> int:
     ap.add_argument("--out", type=Path, default=ROOT / "bench",
                     help="where RESULTS.md, results/ and work/ go (default bench/)")
     ap.add_argument("--keep", action="store_true", help="keep the case folders (out/work)")
+    ap.add_argument("--update", choices=sorted(UPDATABLE),
+                    help="re-run this one self-contained stage and rewrite RESULTS.md from the "
+                         "stored results/results.json with it replaced (the stage's own date "
+                         "and commit are recorded beside the invocation's)")
     args = ap.parse_args(argv)
     ENV = project_env()
     out = args.out.resolve()
     work = out / "work"
     shutil.rmtree(work, ignore_errors=True)
     work.mkdir(parents=True)
+    if args.update:
+        return update(args.update, out, work, args.keep)
     (out / "results").mkdir(parents=True, exist_ok=True)
     for old in (out / "results").glob("*.png"):
         old.unlink()
@@ -732,6 +738,27 @@ def main(argv=None) -> int:
     if not args.keep:
         shutil.rmtree(work, ignore_errors=True)
     stamp(f"done: {out / 'RESULTS.md'}")
+    return 0
+
+
+# stages whose rows compare only with each other or with committed runs, not with the other
+# stages' timings: one of them may be re-run alone without breaking "ratios within one invocation"
+UPDATABLE = {"model_levels": model_levels}
+
+
+def update(stage: str, out: Path, work: Path, keep: bool) -> int:
+    stored = out / "results/results.json"
+    if not stored.is_file():
+        print(f"bench/run --update: {stored} does not exist: run bench/run first", file=sys.stderr)
+        return 2
+    R = json.loads(stored.read_text())
+    R[stage] = UPDATABLE[stage](work, R["quick"])
+    R.setdefault("updated", {})[stage] = machine_info()
+    stored.write_text(json.dumps(R, indent=1, default=str))
+    report.write(R, out)
+    if not keep:
+        shutil.rmtree(work, ignore_errors=True)
+    print(f"bench/run --update {stage}: {out / 'RESULTS.md'}")
     return 0
 
 

@@ -84,7 +84,9 @@ def write(R: dict, out: Path) -> None:
         ["versions", f"OpenFOAM {m['openfoam']} (Debian binaries), LIGGGHTS {m['liggghts'].split(',')[0]}, "
                      f"git {m['commit']}, Python {m['python']}"],
         ["run time of the benchmark", f"{R['elapsed']:.0f} s"],
-    ]))
+    ] + [[f"stage `{k}` re-run alone", f"`bench/run --update {k}`, {u['date']}, git {u['commit']}, "
+          f"load {', '.join(f'{x:.2f}' for x in u['load'])}"]
+         for k, u in R.get("updated", {}).items()]))
     L.append("\n**Noise.** This machine's cores are shared with other jobs, so absolute times move "
              "by tens of percent between runs. Every ratio below (cost relative to a baseline, "
              "coupled vs standalone DEM throughput, 1 vs 2 ranks, us vs the peers) is taken between "

@@ -1,0 +1,35 @@
+"""bench/run --update model_levels re-runs that one stage and rewrites RESULTS.md from the stored
+results.json: the stage's table is there, its own date and commit recorded, the rest unchanged."""
+from __future__ import annotations
+
+import json
+import shutil
+import subprocess
+from pathlib import Path
+
+PROJECT = Path(__file__).resolve().parents[2]
+
+
+def test_update_model_levels(tmp_path):
+    (tmp_path / "results").mkdir()
+    shutil.copy(PROJECT / "bench/results/results.json", tmp_path / "results")
+    before = json.loads((tmp_path / "results/results.json").read_text())
+    before.pop("model_levels", None)
+    before.pop("updated", None)
+    (tmp_path / "results/results.json").write_text(json.dumps(before))
+    proc = subprocess.run([str(PROJECT / "bench/run"), "--update", "model_levels", "--out",
+                           str(tmp_path)], capture_output=True, text=True, timeout=300)
+    assert proc.returncode == 0, proc.stdout[-2000:] + proc.stderr[-2000:]
+    R = json.loads((tmp_path / "results/results.json").read_text())
+    levels = {r["level"] for r in R["model_levels"]}
+    assert {"DEM", "inviscid theory"} <= levels and len(levels) >= 3
+    assert R["updated"]["model_levels"]["commit"]
+    text = (tmp_path / "RESULTS.md").read_text()
+    assert "stage `model_levels` re-run alone" in text and "**The chute's model levels**" in text
+    assert {k: v for k, v in R.items() if k not in ("model_levels", "updated")} == before
+
+
+def test_update_needs_a_stored_invocation(tmp_path):
+    proc = subprocess.run([str(PROJECT / "bench/run"), "--update", "model_levels", "--out",
+                           str(tmp_path)], capture_output=True, text=True, timeout=120)
+    assert proc.returncode == 2 and "run bench/run first" in proc.stderr
