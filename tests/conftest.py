@@ -26,6 +26,8 @@ QUICK = (
 
 SLOW = (
     "cfddem/test_shallow.py",
+    "cfddem/test_shallow_map.py",
+    "cfddem/test_animate.py::test_chute_hook",
     "cfddem/test_post_profiles.py::test_only_the_flowing_beads_count",
     "cfddem/test_post_profiles.py::test_depth_is_measured_from_the_floor_not_the_box_padding",
     "cfddem/test_post_profiles.py::test_progress_bar_over_the_dump_files",
