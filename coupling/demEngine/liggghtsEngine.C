@@ -185,6 +185,11 @@ Foam::liggghtsEngine::liggghtsEngine
         }
         Info<< "DEM: " << positions->size() << " particles from "
             << positions->file() << endl;
+        if (before > 0)
+        {
+            // wall particles, say; or an input that ignores nPositions
+            Info<< "DEM: and " << before << " the input created itself" << endl;
+        }
     }
     readPeriodic(control.demDict());
 

@@ -79,6 +79,7 @@ def test_positions_file_gives_the_particles(tmp_path, ranks):
     set_entry(case, CP, "dem/variables/dumpEvery", 10)
     proc = solve(case, ranks)
     assert f"DEM: {len(rows)} particles from" in proc.stdout
+    assert "the input created itself" not in proc.stdout
 
     n, d = first_dump(case)
     assert n == len(rows)                           # the lattice's 2,025 are not there
@@ -96,6 +97,23 @@ def test_positions_file_gives_the_particles(tmp_path, ranks):
     assert not re.search(r"Created \d+ atoms", screen)  # no create_atoms, no line per particle
     assert screen.count("Reading data file") == 1
     assert len(screen.splitlines()) < len(rows)
+
+
+def test_positions_beside_the_inputs_own_particles(tmp_path):
+    """An input that creates particles whatever nPositions says keeps them, and the log says so."""
+    case = bed_case(tmp_path)
+    inp = case / "dem/in.liggghts"
+    text = inp.read_text()
+    assert '"${restart} == 0 && ${nPositions} == 0"' in text
+    inp.write_text(text.replace('"${restart} == 0 && ${nPositions} == 0"', '"${restart} == 0"'))
+    rows = positions()[:10]
+    rows[:, 2] += 0.03                              # above the lattice (z < 26.75 mm)
+    write_positions(case, rows)
+    set_entry(case, CP, "dem/positionsFile", '"constant/particlePositions"')
+    set_entry(case, CP, "dem/positionsDensity", RHO)
+    proc = solve(case)
+    assert "DEM: 10 particles from" in proc.stdout
+    assert "DEM: and 2025 the input created itself" in proc.stdout
 
 
 def test_positions_without_velocities_are_at_rest(tmp_path):
