@@ -11,7 +11,8 @@ fixed build while the checkout is being rebuilt, run it from a snapshot of the p
 its own build/user.
 
 Writes <out>/soak.csv (one row a run), <out>/soak.json (the counts) and, for a stalled run,
-<out>/stacks-<run>-<pid>.txt.
+<out>/stacks-<run>-<pid>.txt and, 30 s later, stacks-<run>-<pid>.again.txt: the same frames on
+every rank with the log still silent is counted a hang, else a slow run (starved of CPU).
 """
 from __future__ import annotations
 
@@ -19,6 +20,7 @@ import argparse
 import csv
 import json
 import os
+import re
 import shutil
 import signal
 import subprocess
@@ -30,6 +32,7 @@ from bench.bench import FB_BASE, fluidbed_case
 from cfddem.foamcase import descendants, kill_tree, project_env
 
 POLL = 2.0          # s between looks at the log
+RESAMPLE = 30.0     # s between the two stack samples of a stalled run
 
 
 def solver_pids(root: int) -> list[int]:
@@ -44,15 +47,22 @@ def solver_pids(root: int) -> list[int]:
     return out
 
 
-def dump_stacks(pids: list[int], out: Path, run: int) -> list[Path]:
+def dump_stacks(pids: list[int], out: Path, run: int, tag: str = "") -> list[Path]:
     files = []
     for pid in pids:
-        f = out / f"stacks-{run}-{pid}.txt"
+        f = out / f"stacks-{run}-{pid}{tag}.txt"
         p = subprocess.run(["gdb", "-p", str(pid), "-batch", "-ex", "thread apply all bt"],
                            capture_output=True, text=True, timeout=120)
         f.write_text(p.stdout + p.stderr)
         files.append(f)
     return files
+
+
+def main_thread_frames(stack: Path) -> list[str]:
+    """The function names of thread 1's frames (addresses and arguments dropped)."""
+    text = stack.read_text(errors="replace")
+    main = text[text.find("\nThread 1 "):] if "\nThread 1 " in text else text
+    return re.findall(r"^#\d+\s+(?:0x[0-9a-f]+ in )?([^\s(]+)", main, re.M)
 
 
 def soak_one(case: Path, env: dict[str, str], stall: float, timeout: float, out: Path,
@@ -61,7 +71,7 @@ def soak_one(case: Path, env: dict[str, str], stall: float, timeout: float, out:
     t0 = time.monotonic()
     proc = subprocess.Popen(["./Allrun", "parallel"], cwd=case, env=env, start_new_session=True,
                             stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
-    stalled, stacks = False, []
+    stalled, stacks = "", []
     try:
         stalled, stacks = _watch(proc, log, stall, timeout, out, run, t0)
     finally:
@@ -76,8 +86,9 @@ def soak_one(case: Path, env: dict[str, str], stall: float, timeout: float, out:
 
 
 def _watch(proc, log: Path, stall: float, timeout: float, out: Path, run: int,
-           t0: float) -> tuple[bool, list[Path]]:
-    size, seen, stalled, stacks = -1, time.monotonic(), False, []
+           t0: float) -> tuple[str, list[Path]]:
+    """("", []) for a run that ended; ("hang" or "slow", stack files) for a stalled one."""
+    size, seen, stalled, stacks = -1, time.monotonic(), "", []
     while proc.poll() is None:
         time.sleep(POLL)
         now = time.monotonic()
@@ -85,8 +96,16 @@ def _watch(proc, log: Path, stall: float, timeout: float, out: Path, run: int,
         if s != size:
             size, seen = s, now
         elif solver_pids(proc.pid) and now - seen > stall:
-            stalled = True
-            stacks = dump_stacks(solver_pids(proc.pid), out, run)
+            # a second look after RESAMPLE s: the same frames on every rank and the log
+            # still silent is a hang, not a rank starved of CPU
+            pids = solver_pids(proc.pid)
+            stacks = dump_stacks(pids, out, run)
+            time.sleep(RESAMPLE)
+            again = dump_stacks(pids, out, run, ".again")
+            grew = (log.stat().st_size if log.is_file() else -1) != size
+            hung = not grew and all(main_thread_frames(a) == main_thread_frames(b)
+                                    for a, b in zip(stacks, again))
+            stalled = "hang" if hung else "slow"
             kill_tree(proc.pid)
             break
         if now - t0 > timeout:
@@ -126,15 +145,16 @@ def main(argv: list[str] | None = None) -> int:
         r["load1"] = round(os.getloadavg()[0], 2)
         rows.append(r)
         print(f"soak {i + 1}/{args.runs}: rc {r['rc']}, {r['steps']} steps, {r['wall_s']} s, "
-              f"load {r['load1']}" + (", STALLED (stacks: " + r["stacks"] + ")" if r["stalled"]
-                                      else ""), flush=True)
+              f"load {r['load1']}" + (f", STALLED: {r['stalled']} (stacks: {r['stacks']})"
+                                      if r["stalled"] else ""), flush=True)
     shutil.rmtree(work, ignore_errors=True)
     with open(args.out / "soak.csv", "w", newline="") as f:
         w = csv.DictWriter(f, fieldnames=list(rows[0]))
         w.writeheader()
         w.writerows(rows)
     summary = dict(runs=len(rows), finished=sum(r["finished"] for r in rows),
-                   stalled=sum(r["stalled"] for r in rows),
+                   stalled=sum(bool(r["stalled"]) for r in rows),
+                   hung=sum(r["stalled"] == "hang" for r in rows),
                    failed=sum(not r["finished"] and not r["stalled"] for r in rows),
                    wall_s_mean=round(sum(r["wall_s"] for r in rows) / len(rows), 1),
                    load1_mean=round(sum(r["load1"] for r in rows) / len(rows), 2),

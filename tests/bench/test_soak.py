@@ -1,6 +1,7 @@
 """bench.soak's watchdog catches a stall: one rank of a 2-rank fluidized bed is stopped
 (SIGSTOP) mid-run, the log stops growing, the watchdog writes both ranks' stacks (gdb) and
-ends the run instead of waiting for its timeout."""
+ends the run instead of waiting for its timeout; a second sample 30 s later shows the same
+frames: a hang."""
 from __future__ import annotations
 
 import os
@@ -42,10 +43,10 @@ def test_a_stopped_rank_is_caught_with_its_stacks(tmp_path, monkeypatch):
     t.join(timeout=5)
     print(r)
     assert stopped, "the run never reached 20 steps on 2 ranks"
-    assert r["stalled"] and not r["finished"]
+    assert r["stalled"] == "hang" and not r["finished"]
     assert r["wall_s"] < 300, "the watchdog waited for the timeout"
-    stacks = sorted(tmp_path.glob("stacks-0-*.txt"))
-    assert len(stacks) == 2
+    stacks = sorted(tmp_path.glob("stacks-0-*[0-9].txt"))
+    assert len(stacks) == 2 and len(list(tmp_path.glob("stacks-0-*.again.txt"))) == 2
     assert all("#0" in f.read_text() for f in stacks), "a stack without frames"
     assert not solver_pids(os.getpid())
 
