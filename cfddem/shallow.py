@@ -42,6 +42,20 @@ supercritical, a free overfall -- critical depth from ``u + 2c`` -- when subcrit
 leaves freely at the end of the contraction, as in the theory), ``wall``, ``transmissive``,
 ``depth`` (an imposed subcritical depth).
 
+Exit wedges (:class:`Channel` ``exit="wedges"``): past the wedges' blunt back faces the width
+jumps from ``b_c`` back to ``b_0``, a sudden widening, which a width-averaged model cannot
+resolve (the jet leaving the throat spreads over a few widths; what fills the corners behind
+the back faces is a 2-D question). The model's choice: the step sits on the cell face nearest
+the contraction's end (within dz/2), that face has the throat's width, the cells past it
+``b_0`` (the material fills the full width at once), and the back faces push on the flow with
+the hydrostatic pressure ``g_n h_s^2/2 (b_0 - b_c)`` of the corners' level ``h_s``, the lower of
+the throat's depth ``h_1`` and the wide side's ``h_2``. A subcritical flow deepens past the step,
+so ``h_s = h_1``: Borda--Carnot's widening, ``b_c h_1 u_1^2 + b_0 g_n h_1^2/2 = b_0 (h_2 u_2^2 +
+g_n h_2^2/2)``; a supercritical jet drops, so ``h_s = h_2``: ``b_c (h_1 u_1^2 + g_n h_1^2/2) +
+(b_0 - b_c) g_n h_2^2/2 = b_0 (h_2 u_2^2 + g_n h_2^2/2)``. Either loses energy (Borda's level
+would feed a supercritical jet energy), mass passes the step exactly, and a lake at rest stays
+at rest (both levels are its own).
+
 Regimes of a (steady) profile (:func:`classify`): ``supercritical`` (smooth, no jump),
 ``jump-contraction`` / ``jump-upstream`` / ``jump-downstream`` (a steady jump, Fr from above 1
 to below 1, in the contraction, upstream of it or downstream of it), ``reservoir`` (choked: the
@@ -67,6 +81,8 @@ Command (defaults: the chute paper's Fig. 4 chute, all three friction laws)::
 from __future__ import annotations
 
 import argparse
+import dataclasses
+import json
 import math
 import sys
 import time
@@ -87,13 +103,22 @@ REGIMES = ("supercritical", "jump-contraction", "jump-upstream", "jump-downstrea
 INLETS = ("gate", "wall", "transmissive")
 OUTLETS = ("free", "wall", "transmissive", "depth")
 LIMITERS = ("minmod", "mc", "none")
+EXITS = ("outlet", "straight", "wedges")    # what follows the contraction (meshes.chute.EXITS)
+GEOMETRY = Path("dem/mesh/geometry.json")   # a chute case's geometry, written with its mesh
+ROUND_OFF = 1e-12    # relative: a position within this of the contraction's end is at it
 
 
 # ---------------------------------------------------------------------------------- geometry
 @dataclass(frozen=True)
 class Channel:
     """The chute's plan: width ``b0`` up to ``contraction_start``, linear to ``ratio b0`` over
-    ``contraction_length``, then straight to ``length`` (SI; ``phi`` in degrees)."""
+    ``contraction_length``, then ``exit`` to ``length`` (SI; ``phi`` in degrees), as
+    :class:`meshes.chute.Chute`: ``outlet`` (the contraction ends at the outlet), ``straight``
+    (width ``ratio b0`` to the outlet) or ``wedges`` (the converging walls are wedges whose
+    blunt back faces end the contraction: the width jumps back to ``b0`` there). None: ``outlet``
+    when the contraction ends at ``length``, else ``straight``. How the model takes the wedges'
+    step: the module docstring, "Exit wedges".
+    """
 
     length: float
     b0: float
@@ -101,6 +126,7 @@ class Channel:
     contraction_start: float
     contraction_length: float
     phi: float = 0.0
+    exit: str | None = None
 
     def __post_init__(self) -> None:
         for k in ("length", "b0", "ratio", "contraction_length"):
@@ -111,11 +137,22 @@ class Channel:
             raise ValueError(f"ratio: b_c/b_0 must be <= 1, got {self.ratio!r}")
         if not (math.isfinite(self.contraction_start) and self.contraction_start >= 0):
             raise ValueError(f"contraction_start: must be >= 0, got {self.contraction_start!r}")
-        if self.z_end > self.length * (1 + 1e-12):
+        if self.z_end > self.length * (1 + ROUND_OFF):
             raise ValueError(f"contraction_start: the contraction ends at z = {self.z_end:g} m, "
                              f"past the chute's end ({self.length:g} m)")
         if not (math.isfinite(self.phi) and 0 <= self.phi < 90):
             raise ValueError(f"phi: must be in [0, 90) degrees, got {self.phi!r}")
+        at_outlet = self.length - self.z_end <= ROUND_OFF * self.length
+        if self.exit is None:
+            object.__setattr__(self, "exit", "outlet" if at_outlet else "straight")
+        elif self.exit not in EXITS:
+            raise ValueError(f"exit: must be one of {', '.join(EXITS)}, got {self.exit!r}")
+        elif self.exit == "outlet" and not at_outlet:
+            raise ValueError(f"exit: outlet ends the contraction at the chute's end "
+                             f"({self.length:g} m), but it ends at z = {self.z_end:g} m")
+        elif self.exit != "outlet" and at_outlet:
+            raise ValueError(f"exit: {self.exit} needs a section past the contraction, which "
+                             f"ends at the chute's end ({self.length:g} m)")
 
     @property
     def bc(self) -> float:
@@ -129,29 +166,40 @@ class Channel:
     def z_end(self) -> float:
         return self.contraction_start + self.contraction_length
 
+    @property
+    def b_after(self) -> float:
+        """Width past the contraction's end: ``b0`` behind the wedges, else ``bc``."""
+        return self.b0 if self.exit == "wedges" else self.bc
+
     def width(self, z: np.ndarray | float) -> np.ndarray:
-        """b(z) [m] (the same law as :meth:`meshes.chute.Chute.half_width` times two)."""
-        s = np.clip((np.asarray(z, float) - self.z_start) / self.contraction_length, 0.0, 1.0)
-        return self.b0 + s * (self.bc - self.b0)
+        """b(z) [m] (the same law as :meth:`meshes.chute.Chute.half_width` times two); at the
+        wedges' back faces (to round-off) the throat's ``bc``."""
+        z = np.asarray(z, float)
+        s = np.clip((z - self.z_start) / self.contraction_length, 0.0, 1.0)
+        b = self.b0 + s * (self.bc - self.b0)
+        if self.exit == "wedges":
+            b = np.where(z > self.z_end + ROUND_OFF * self.length, self.b0, b)
+        return b
 
     def _integral(self, z: np.ndarray) -> np.ndarray:
-        """int_0^z b dz (exact for the piecewise-linear b)."""
+        """int_0^z b dz (exact for the piecewise-linear b and the wedges' step)."""
         z = np.asarray(z, float)
         s = np.clip(z - self.z_start, 0.0, self.contraction_length)
         slope = (self.bc - self.b0) / self.contraction_length
         return (self.b0 * np.minimum(z, self.z_start) + self.b0 * s + 0.5 * slope * s ** 2
-                + self.bc * np.maximum(z - self.z_end, 0.0))
+                + self.b_after * np.maximum(z - self.z_end, 0.0))
 
     def mean_width(self, z_lo: np.ndarray, z_hi: np.ndarray) -> np.ndarray:
-        """Exact mean of b over [z_lo, z_hi] (cell widths across the contraction's kinks)."""
+        """Exact mean of b over [z_lo, z_hi] (cell widths across the kinks and the step)."""
         return (self._integral(z_hi) - self._integral(z_lo)) / (np.asarray(z_hi) - z_lo)
 
     @classmethod
     def from_chute(cls, chute: Any) -> Channel:
-        """From a :class:`meshes.chute.Chute` (its b_0, b_c/b_0, contraction and inclination)."""
+        """From a :class:`meshes.chute.Chute` (its b_0, b_c/b_0, contraction, inclination and
+        exit)."""
         return cls(float(chute.length), float(chute.width), float(chute.exit_ratio),
                    float(chute.z_contraction_start), float(chute.contraction_length),
-                   float(chute.inclination))
+                   float(chute.inclination), str(chute.exit_kind))
 
     @classmethod
     def preset(cls, name: str) -> Channel:
@@ -160,6 +208,40 @@ class Channel:
         if name not in PRESETS:
             raise ValueError(f"unknown chute preset {name!r} (have: {', '.join(PRESETS)})")
         return cls.from_chute(Chute(**PRESETS[name]))  # type: ignore[arg-type]
+
+    @classmethod
+    def from_geometry(cls, path: str | Path) -> Channel:
+        """From the geometry a chute case's mesh was made of: ``dem/mesh/geometry.json``
+        (:func:`meshes.build.make`), or a case folder holding it."""
+        return cls.from_chute(read_chute(path)[0])
+
+
+def read_chute(path: str | Path) -> tuple[Any, Path]:
+    """The :class:`meshes.chute.Chute` of a ``geometry.json`` (or of a case folder's
+    ``dem/mesh/geometry.json``) and the file read; errors name the file and the key."""
+    from meshes.chute import Chute
+    p = Path(path)
+    if p.is_dir():
+        p = p / GEOMETRY
+    if not p.is_file():
+        raise FileNotFoundError(f"no chute geometry {p} (a case's {GEOMETRY}, written when its "
+                                "mesh is made)")
+    try:
+        geo = json.loads(p.read_text())
+    except json.JSONDecodeError as exc:
+        raise ValueError(f"{p}: not JSON ({exc})") from None
+    if not isinstance(geo, dict) or not isinstance(geo.get("parameters"), dict):
+        raise ValueError(f"{p}: parameters: missing (not a geometry file of meshes.build)")
+    if geo.get("family", "Chute") != "Chute":
+        raise ValueError(f"{p}: family: {geo['family']!r} is not a chute")
+    par = geo["parameters"]
+    unknown = sorted(set(par) - {f.name for f in dataclasses.fields(Chute)})
+    if unknown:
+        raise ValueError(f"{p}: parameters: unknown key(s) {', '.join(unknown)}")
+    try:
+        return Chute(**par), p
+    except ValueError as exc:
+        raise ValueError(f"{p}: parameters/{exc}") from None
 
 
 # ---------------------------------------------------------------------------------- friction
@@ -372,6 +454,7 @@ class Model:
         self.dz = channel.length / self.n
         self.bf = channel.width(self.zf)
         self.b = channel.mean_width(self.zf[:-1], self.zf[1:])
+        self.step_cell = self._place_step() if channel.exit == "wedges" else None
         self.dbf = self.bf[1:] - self.bf[:-1]
         self.sbf = self.bf[1:] + self.bf[:-1]
         self.area_dz = self.b * self.dz
@@ -398,6 +481,12 @@ class Model:
         self._hR, self._uR = np.zeros(self.n + 1), np.zeros(self.n + 1)
         self._db_b = self.dbf / self.b                   # (db/dz) dz / b
         self._sbf_tdz = 0.25 * self.sbf * self.tanphi * self.dz
+        if self.step_cell is not None:
+            # the cell past the wedges' step is b0 wide throughout: no widening inside it for
+            # the predictor, and its slope source at its own width (with the step's push below,
+            # the pressure flux difference of a lake at rest is then balanced exactly)
+            self._db_b[self.step_cell] = 0.0
+            self._sbf_tdz[self.step_cell] = 0.5 * channel.b0 * self.tanphi * self.dz
         self._inv_area = 1.0 / self.area_dz
         # side walls: Coulomb friction mu_w on the hydrostatic lateral pressure (K = 1) of both
         # walls, mu_w rho g_n h^2 per unit length, i.e. a basal coefficient mu_w h / b
@@ -414,6 +503,19 @@ class Model:
             wall = self._wall
             self._mu_static = lambda h: basal(h) + np.minimum(wall[:-1] * h[:-1],
                                                               wall[1:] * h[1:])
+
+    def _place_step(self) -> int:
+        """Put the wedges' step on the face nearest the contraction's end (within dz/2): the
+        cells before it take the contraction's widths (a straight throat where the face lies
+        past the end), those after it b0. Returns the index of the first cell past the step."""
+        ch = self.channel
+        k = min(max(round(ch.z_end / self.dz), 1), self.n - 2)
+        throat = dataclasses.replace(ch, exit="straight")
+        self.bf[:k + 1] = throat.width(self.zf[:k + 1])
+        self.bf[k + 1:] = ch.b0
+        self.b[:k] = throat.mean_width(self.zf[:k], self.zf[1:k + 1])
+        self.b[k:] = ch.b0
+        return k
 
     # ------------------------------------------------------------------ state
     def set_state(self, h: np.ndarray | float, u: np.ndarray | float = 0.0) -> Model:
@@ -638,6 +740,13 @@ class Model:
         bfh, bfq = bf * fh, bf * fq
         src = gn * (0.25 * self.dbf * (hp0 * hp0 + hm0 * hm0)
                     + self._sbf_tdz * (hp0 + hm0))
+        if self.step_cell is not None:
+            # the back faces' push: hydrostatic at the lower of the throat's level (its face
+            # state at the step) and the wide side's (the second cell past the step: the first
+            # holds the face's numerical layer)
+            k = self.step_cell
+            hs = min(hp0[k - 1], h[k + 1])
+            src[k] += gn * self.dbf[k] * (0.5 * hs * hs - 0.25 * (hp0[k] ** 2 + hm0[k] ** 2))
         c = dt * self._inv_area
         hn = h - c * (bfh[1:] - bfh[:-1])
         qn = q + c * (src - (bfq[1:] - bfq[:-1]))
