@@ -70,7 +70,19 @@ int main(int argc, char *argv[])
             }
         }
 
-        runTime.write();
+        // The end time is always written: write times count from the start time,
+        // so a run continued from a checkpoint between them (a stop on request, a
+        // job's time limit) would otherwise end without writing its final state
+        const bool lastStep =
+            runTime.value() > runTime.endTime().value() - 0.5*runTime.deltaTValue();
+        if (lastStep && !runTime.writeTime())
+        {
+            runTime.writeNow();
+        }
+        else
+        {
+            runTime.write();
+        }
         cloud.write();
 
         progress.write(cloud.engine().nGlobal());
