@@ -39,8 +39,8 @@ flow inside is supercritical, or subcritical but shallower than the gate jet's c
 and the outgoing Riemann invariant ``u - 2c``; at most critical depth when a subcritical gate
 state meets accelerating flow), ``wall``, ``transmissive``; outlet ``free`` (transmissive when
 supercritical, a free overfall -- critical depth from ``u + 2c`` -- when subcritical: the flow
-leaves freely at the end of the contraction, as in the theory), ``wall``, ``transmissive``,
-``depth`` (an imposed subcritical depth).
+leaves freely at the chute's end, with exit ``outlet`` the contraction's, as in the theory),
+``wall``, ``transmissive``, ``depth`` (an imposed subcritical depth).
 
 Exit wedges (:class:`Channel` ``exit="wedges"``): past the wedges' blunt back faces the width
 jumps from ``b_c`` back to ``b_0``, a sudden widening, which a width-averaged model cannot
@@ -72,10 +72,12 @@ The constants (friction laws, ``alphaBulk``) are read from ``cfddem/data/shallow
 (OpenFOAM dictionary syntax, read with foamlib): **uncalibrated literature defaults**,
 placeholders until calibrated from the project's DEM.
 
-Command (defaults: the chute paper's Fig. 4 chute, all three friction laws)::
+Command (defaults: the chute paper's Fig. 4 chute, all three friction laws; ``--geometry``: a
+chute case's own, e.g. one set up with its paper preset, exit wedges)::
 
     python -m cfddem.shallow --out post/shallow
     python -m cfddem.shallow --preset chute-dry --friction coulomb --cells 400 --out dry
+    python -m cfddem.shallow --geometry cases/chuteSlurry --friction pouliquen --out wet
 """
 
 from __future__ import annotations
@@ -105,6 +107,7 @@ OUTLETS = ("free", "wall", "transmissive", "depth")
 LIMITERS = ("minmod", "mc", "none")
 EXITS = ("outlet", "straight", "wedges")    # what follows the contraction (meshes.chute.EXITS)
 GEOMETRY = Path("dem/mesh/geometry.json")   # a chute case's geometry, written with its mesh
+H_GATE = 0.011       # the chute paper's gate opening [m], the inflow depth without a geometry
 ROUND_OFF = 1e-12    # relative: a position within this of the contraction's end is at it
 
 
@@ -1090,7 +1093,7 @@ def write_outputs(out: Path, results: Sequence[tuple[Result, str]], channel: Cha
     out.mkdir(parents=True, exist_ok=True)
     paths = []
     marks = {"contraction_start": channel.z_start, "contraction_end": channel.z_end,
-             "stream_axis": "z"}
+             "exit": channel.exit, "stream_axis": "z"}
     for res, lab in results:
         m = {**marks, **{k: v for k, v in meta.items() if not isinstance(v, dict)},
              "friction": lab, "regime": res.regime, "jump_z": res.jump_z,
@@ -1119,18 +1122,24 @@ def build_parser() -> argparse.ArgumentParser:
     g = p.add_argument_group("chute (default: the chute-wet preset, the paper's Fig. 4 box)")
     g.add_argument("--preset", default="chute-wet",
                    help="meshes.chute preset for the defaults (default: %(default)s)")
+    g.add_argument("--geometry", metavar="PATH",
+                   help=f"a chute case's {GEOMETRY} (or the case folder): its chute instead of "
+                        "the preset's, exit and gate included")
+    g.add_argument("--exit", choices=EXITS, help="what follows the contraction (default: the "
+                   "preset's or geometry's; none given: outlet when the contraction ends at the "
+                   "chute's end, else straight)")
     g.add_argument("--phi", type=float, help="inclination [deg]")
     g.add_argument("--b0", type=float, help="channel width b_0 [m]")
     g.add_argument("--ratio", type=float, help="b_c/b_0")
     g.add_argument("--L", type=float, dest="L", help="contraction length L [m]")
     g.add_argument("--contraction-start", type=float, help="z where the walls start to "
-                   "converge [m] (default: chute length - L)")
+                   "converge [m] (default: the geometry's, else chute length - L)")
     g.add_argument("--length", type=float, help="chute length [m]")
     g.add_argument("--lid", type=float, help="lid height [m], only to flag a full channel "
                    "(default: the preset's height)")
     f = p.add_argument_group("inflow at the gate")
-    f.add_argument("--h-in", type=float, default=0.011, help="gate opening / stream depth [m] "
-                   "(default: %(default)s)")
+    f.add_argument("--h-in", type=float, help=f"gate opening / stream depth [m] (default: "
+                   f"the --geometry's gate height, else {H_GATE})")
     f.add_argument("--u-in", type=float, default=0.17, help="inflow velocity [m/s] "
                    "(default: %(default)s)")
     f.add_argument("--alpha-in", type=float, default=0.25, help="solid fraction of the inflow "
@@ -1167,19 +1176,33 @@ def main(argv: Sequence[str] | None = None) -> int:
     a = build_parser().parse_args(argv)
     try:
         from meshes.chute import PRESETS
-        base = dict(PRESETS[a.preset]) if a.preset in PRESETS else None
-        if base is None:
+        h_gate = H_GATE
+        if a.geometry is not None:
+            chute = read_chute(a.geometry)[0]
+            base = dataclasses.asdict(chute)
+            if chute.has_gate:
+                h_gate = float(chute.gate_height)
+        elif a.preset in PRESETS:
+            base = dict(PRESETS[a.preset])
+        else:
             raise ValueError(f"unknown preset {a.preset!r} (have: {', '.join(PRESETS)})")
         length = a.length if a.length is not None else float(base["length"])
         L = a.L if a.L is not None else float(base["contraction_length"])
-        start = a.contraction_start if a.contraction_start is not None else length - L
+        start = a.contraction_start
+        if start is None:
+            start = base.get("contraction_start")
+            start = length - L if start is None else float(start)
         phi = a.phi if a.phi is not None else float(base["inclination"])
         ch = Channel(length, a.b0 if a.b0 is not None else float(base["width"]),
-                     a.ratio if a.ratio is not None else float(base["exit_ratio"]), start, L, phi)
-        lid = a.lid if a.lid is not None else float(base["height"])
+                     a.ratio if a.ratio is not None else float(base["exit_ratio"]), start, L, phi,
+                     a.exit if a.exit is not None else base.get("exit"))
+        lid = a.lid
+        if lid is None and base.get("lid", True):
+            lid = float(base["height"])
+        h_in = a.h_in if a.h_in is not None else h_gate
         const = load_constants(a.constants)
         alpha_bulk = a.alpha_bulk if a.alpha_bulk is not None else float(const["alphaBulk"])
-        inflow = gate_inflow(a.h_in, a.u_in, a.alpha_in, alpha_bulk, a.keep)
+        inflow = gate_inflow(h_in, a.u_in, a.alpha_in, alpha_bulk, a.keep)
         results = []
         for law in a.friction:
             fr = friction_from_constants(law, const, phi, mu=a.mu, delta1=a.delta1,
@@ -1198,10 +1221,11 @@ def main(argv: Sequence[str] | None = None) -> int:
         print(f"shallow: error: {exc}", file=sys.stderr)
         return 2
     meta = {"title": f"shallow model: phi={phi:g} deg, b0={ch.b0:g} m, b_c/b_0={ch.ratio:g}, "
-                     f"L={ch.contraction_length:g} m, h_in={inflow[0] * 1e3:.3g} mm, "
-                     f"u_in={inflow[1] / inflow[0]:.3g} m/s",
+                     f"L={ch.contraction_length:g} m, exit {ch.exit}, "
+                     f"h_in={inflow[0] * 1e3:.3g} mm, u_in={inflow[1] / inflow[0]:.3g} m/s",
             "phi": phi, "b0": ch.b0, "ratio": ch.ratio, "L": ch.contraction_length,
-            "contraction_start": ch.z_start, "length": ch.length, "h_gate": a.h_in,
+            "contraction_start": ch.z_start, "length": ch.length, "exit": ch.exit,
+            "geometry": str(a.geometry or ""), "h_gate": h_in,
             "u_in": a.u_in, "alpha_in": a.alpha_in, "alpha_bulk": alpha_bulk,
             "model_h_in": inflow[0], "model_q_in": inflow[1], "cells": a.cells,
             "initial": a.initial, "lid": lid, "wall_mu": a.wall_mu,

@@ -27,6 +27,9 @@ QUICK = (
 SLOW = (
     "cfddem/test_shallow.py",
     "cfddem/test_shallow_map.py",
+    "cfddem/test_shallow_wedges.py::test_lake_at_rest_behind_the_wedges",
+    "cfddem/test_shallow_wedges.py::test_mass_balance_through_the_step",
+    "cfddem/test_shallow_wedges.py::test_widening_momentum_and_energy",
     "cfddem/test_animate.py::test_chute_hook",
     "cfddem/test_post_profiles.py::test_only_the_flowing_beads_count",
     "cfddem/test_post_profiles.py::test_depth_is_measured_from_the_floor_not_the_box_padding",
