@@ -308,7 +308,7 @@ def fluidbed_stages(work: Path, quick: bool) -> list[dict]:
 
 def chute_stages(work: Path, quick: bool) -> dict:
     """cases/chuteSlurry's small preset, shortened (the inflow has filled part of the chute
-    by then): the stage shares of the scene issue 9 names."""
+    by then): the stage shares of the coupled chute scene."""
     t_end = 0.05 if quick else 0.5
     case = copy_case("chuteSlurry", work)
     preset = case / "presets" / "small"
@@ -416,9 +416,8 @@ def model_levels(work: Path, quick: bool) -> list[dict]:
 
 BED_D, BED_S = 1e-3, 1.0005e-3          # bead diameter; lattice spacing (touching)
 BED_DT = 2e-6
-# water. An earlier version of the solver stopped this bed in water by its response-time
-# check (it computed 3.9e-6 s); on the current one spc 50 and 100 pass (Ergun at rest:
-# Ksl ~ 1e2 1/s, response time ~7e-3 s). What gave the earlier estimate was not pinned down.
+# water: spc 50 and 100 pass the solver's response-time check (Ergun at rest: Ksl ~ 1e2 1/s,
+# response time ~7e-3 s)
 BED_RHO_F, BED_NU_F = 1000.0, 1e-6
 
 INSERT = """# bench: a simple-cubic lattice of nLayers layers of touching beads on the floor

@@ -8,7 +8,7 @@ from scratch (the Debian package ships no tutorials).
    write_settling_case, parcel_history.
 
 2. The liquid-fluidized bed of cases/verification/fluidizedBed on DPMFoam with
-   pairCollision (issue 9, cost per particle-step at equal error):
+   pairCollision (cost per particle-step at equal error):
    write_bed_case, run_dpmfoam_bed, and the references terminal_velocity_sn,
    bed_eps_richardson_zaki, bed_eps_drag_balance, bed_dp_theory. See
    run_dpmfoam_bed for what DPMFoam's p is and how the numbers are taken."""
@@ -222,7 +222,7 @@ def parcel_history(case: Path) -> tuple[np.ndarray, np.ndarray]:
 # ----------------------------------------------------------------------------
 # 2. the liquid-fluidized bed on DPMFoam (pairCollision)
 
-#: the fluidized bed of issue 9 (the same numbers as cases/verification/fluidizedBed)
+#: the peers' dense moving-particle case (the same numbers as cases/verification/fluidizedBed)
 BED = dict(
     W=0.010, L=0.060, cell=0.002,            # column [m], cubic cells 5 x 5 x 30
     U_in=0.03, rho_f=1000.0, nu=1e-6, g=G,     # water, upward superficial velocity

@@ -1,4 +1,4 @@
-"""bench/peers.py, the DPMFoam fluidized bed of issue 9: the references against
+"""bench/peers.py, the DPMFoam fluidized bed: the references against
 hand-checkable numbers, and one short real DPMFoam run (3 layers, 0.02 s)."""
 from __future__ import annotations
 

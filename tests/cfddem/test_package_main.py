@@ -37,7 +37,7 @@ def test_every_command_module_is_listed_with_its_docstring():
             first = doc.strip().splitlines()[0].strip()
             assert any(re.match(rf"\s+{path.stem}\s+{re.escape(first)}$", ln) for ln in lines), \
                 f"{path.stem}: not listed with '{first}'\n{out}"
-    # the ones the typed list of old missed, and this one
+    # commands a typed list is likely to miss, and this one
     assert {"digitized", "steadywatch", "particlevtk", "profiles", "bridging"} <= set(commands)
     listed = [ln.split()[0] for ln in lines if ln.startswith("  ")]
     assert listed == commands, "only commands, each once, in name order"

@@ -121,7 +121,7 @@ def test_real_liggghts_chute(tmp_path):
     assert np.all(res.profile["Fr"][10:] > 1)       # a fast supercritical chute flow
 
 
-# ---- the chute's conventions (issue 16, items 6): solid mass flux, floor, header, types ----
+# ---- the chute's conventions: solid mass flux, floor, header, types ----
 
 RHO, APPARENT = 2500.0, 2.31e-6        # a 1 mm glass bead: solid mass 1.31e-6 kg
 SW, SH, SL, SN, SU = 0.01, 0.006, 0.1, 2000, 0.4    # stream: width, height, length, beads, u

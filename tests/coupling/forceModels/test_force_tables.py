@@ -27,7 +27,7 @@ TABLE = [
     ("Beetstra", "", 0.4, 50, 64.771, "Fnorm_eps", 1e-4),
     # Di Felice (1994): f = 1/2 Cd(Re) rho pi d^2/4 Us^2 eps^-chi, Us = eps|u|, Dallavalle
     # Cd = (0.63 + 4.8/sqrt(Re))^2, chi = 3.7 - 0.65 exp(-(1.5 - log10 Re)^2/2):
-    # F = Cd Re eps^-chi / 24 (an extra factor eps, present until 2026-12-12, halved the drag)
+    # F = Cd Re eps^-chi / 24 (the one eps dependence is eps^-chi, no further factor eps)
     ("DiFelice", "", 0.6, 1, 7.3015, "Fnorm_eps", 1e-4),
     ("DiFelice", "", 0.6, 10, 9.4929, "Fnorm_eps", 1e-4),
     ("DiFelice", "", 0.6, 100, 25.3523, "Fnorm_eps", 1e-4),
