@@ -73,11 +73,14 @@ public:
     void write(const label nParticles)
     {
         const scalar wall = elapsed();
-        if
-        (
-            wall - lastLine_ < lineInterval
-         && !runTime_.writeTime() && runTime_.run()
-        )
+        // Each rank decides by its own clock, so nothing here may be a
+        // collective: Time::run() is not a query (it executes the function
+        // objects, with their reductions), and a rank that called it while
+        // the other did not hung the job in the next collective
+        const bool lastStep =
+            runTime_.value()
+         >= runTime_.endTime().value() - 0.5*runTime_.deltaTValue();
+        if (wall - lastLine_ < lineInterval && !runTime_.writeTime() && !lastStep)
         {
             return;
         }
