@@ -1,8 +1,8 @@
 """``meshes/make <name> [key=value ...] [--case DIR]``: mesh a geometry into a case.
 
-<name> is a preset (chute-dry, chute-wet, chute-small, constriction-2d, constriction-3d,
-constriction-small) or a family (chute, constriction) with its defaults; key=value pairs
-override parameters (SI units, angles in degrees). ``--list`` prints names and parameters.
+<name> is a preset or a family (chute, constriction) with its defaults; key=value pairs
+override parameters (SI units, angles in degrees). ``--list`` prints the presets and families
+with their parameters; confined-sphere and confined-sphere-resolved have builders of their own.
 """
 from __future__ import annotations
 
