@@ -104,6 +104,9 @@ def permeable_walls(case: Path, walls: Sequence[str]) -> bool:
 #: b_c/b_0 of the fluid mesh with permeable walls: the box (meshes/make needs b_c < b_0)
 BOX_EXIT_RATIO = 0.999
 
+#: characters of meshes/make's output a failure shows (the whole of it is in log.meshes)
+OUTPUT_TAIL = 2000
+
 
 def fluid_box(mesh: Mapping[str, Any]) -> dict[str, Any]:
     """The mesh entries of the permeable-walls fluid mesh: the box, with the contraction's
@@ -122,7 +125,7 @@ def _meshes(cmd: list[str], log: Path) -> None:
         f.write(proc.stdout + proc.stderr)
     if proc.returncode != 0:
         raise RuntimeError(f"meshes/make failed (exit {proc.returncode}), see {log}:\n"
-                           f"{(proc.stdout + proc.stderr)[-2000:]}")
+                           f"{(proc.stdout + proc.stderr)[-OUTPUT_TAIL:]}")
 
 
 def make_mesh(case: Path, mesh: Mapping[str, Any]) -> dict:

@@ -15,6 +15,7 @@ from . import caselayer
 
 PROJECT = Path(__file__).resolve().parents[1]
 CASES = PROJECT / "cases"
+OUTPUT_TAIL = 3000   # characters of a failed command's stdout and stderr each that its error shows
 
 _ENV: dict[str, str] | None = None
 
@@ -52,7 +53,7 @@ def run(cmd: list[str] | str, cwd: Path, timeout: float = 600,
     if check and proc.returncode != 0:
         raise AssertionError(
             f"{cmd} failed in {cwd} (exit {proc.returncode}):\n"
-            f"{proc.stdout[-3000:]}\n{proc.stderr[-3000:]}")
+            f"{proc.stdout[-OUTPUT_TAIL:]}\n{proc.stderr[-OUTPUT_TAIL:]}")
     return proc
 
 

@@ -29,7 +29,7 @@ import numpy as np
 from cfddem import theory
 from cfddem.chuteresults import END, ENTRANCE, window_mean
 from cfddem.compare import error_norms, interpolate
-from cfddem.shallow import find_jumps
+from cfddem.shallow import FR_BAND, find_jumps
 from cfddem.tables import read_table
 
 FIELDS = ["level", "regime", "Fr_entrance", "Fr_end", "dFr_entrance", "dFr_end",
@@ -38,11 +38,11 @@ SPAN = (-0.5, 0.98)
 
 
 def dem_regime(xl: np.ndarray, fr: np.ndarray) -> str:
-    """The DEM profile's regime by the model's own jump criterion (Fr crossing 1 +- 0.05)."""
+    """The DEM profile's regime by the model's own jump criterion (Fr crossing 1 +- FR_BAND)."""
     ok = np.isfinite(fr) & (xl >= SPAN[0]) & (xl <= SPAN[1])
     jumps = find_jumps(xl[ok], fr[ok])
     if not jumps:
-        return "supercritical" if np.all(fr[ok] >= 0.95) else "subcritical"
+        return "supercritical" if np.all(fr[ok] >= 1 - FR_BAND) else "subcritical"
     return "jump-contraction" if jumps[0] >= 0 else "jump-upstream"
 
 

@@ -109,6 +109,14 @@ EXITS = ("outlet", "straight", "wedges")    # what follows the contraction (mesh
 GEOMETRY = Path("dem/mesh/geometry.json")   # a chute case's geometry, written with its mesh
 H_GATE = 0.011       # the chute paper's gate opening [m], the inflow depth without a geometry
 ROUND_OFF = 1e-12    # relative: a position within this of the contraction's end is at it
+DRY = 1e-10          # a cell shallower than this times the depth scale is dry (no velocity)
+T_MAX_TRANSITS = 200.0   # run_steady's default give-up time, in transit times of the inflow
+Q_FLOOR = 1e-3       # the flux scale is at least this times that of critical flow at the
+                     # depth scale, so a chute at rest has a finite relative residual
+FD_STEP = 1e-7       # relative finite-difference step of Newton's Jacobian (~ sqrt(round-off))
+FR_BAND = 0.05       # |Fr - 1| below this is critical, neither side of 1 (jumps, regimes)
+STENCIL = 5          # cells one step reaches (two either side): Jacobian columns this far
+                     # apart do not interact, so they are perturbed together
 
 
 # ---------------------------------------------------------------------------------- geometry
@@ -468,7 +476,7 @@ class Model:
             f_in = self.inflow[1] / self.inflow[0] / math.sqrt(self.gn * self.inflow[0])
             self._h_conj = self.inflow[0] * 0.5 * (math.sqrt(1.0 + 8.0 * f_in ** 2) - 1.0)
         scale = h_scale or (self.inflow[0] if self.inflow else None) or h_out or 1.0
-        self.h_dry = 1e-10 * scale
+        self.h_dry = DRY * scale
         self.h = np.zeros(self.n)
         self.q = np.zeros(self.n)
         self.t = 0.0
@@ -787,7 +795,7 @@ class Model:
         h, q = self.h.copy(), self.q.copy()
         fh, fq = defect(h, q)
         hs = max(float(h.max()), self.h_dry)
-        qs = max(float(np.abs(q).max()), hs * math.sqrt(self.gn * hs) * 1e-3)
+        qs = max(float(np.abs(q).max()), hs * math.sqrt(self.gn * hs) * Q_FLOOR)
         sc = np.concatenate((np.full(n, hs), np.full(n, qs)))
         norm = float(np.max(np.abs(np.concatenate((fh, fq)) / sc)))
         if norm == 0.0:
@@ -796,9 +804,9 @@ class Model:
         for _ in range(iterations):
             J = np.zeros((2 * n, 2 * n))
             for var, (_base, s0) in enumerate(((h, hs), (q, qs))):
-                eps = 1e-7 * s0
-                for colour in range(5):
-                    sel = cols[colour::5]
+                eps = FD_STEP * s0
+                for colour in range(STENCIL):
+                    sel = cols[colour::STENCIL]
                     hp, qp = h.copy(), q.copy()
                     (hp if var == 0 else qp)[sel] += eps
                     gh, gq = defect(hp, qp)
@@ -862,7 +870,7 @@ class Model:
                 speed = q_in / h_in + math.sqrt(self.gn * h_in)
             else:
                 speed = math.sqrt(self.gn * max(float(self.h.max()), self.h_dry))
-            t_max = 200.0 * self.channel.length / speed
+            t_max = T_MAX_TRANSITS * self.channel.length / speed
         res, by = math.inf, "t_max"
         polish, newton_calls = polish_below, 0
         while self.t < t_max:
@@ -899,7 +907,7 @@ class Model:
     def residual(self, h_old: np.ndarray, q_old: np.ndarray, dt: float) -> float:
         """Largest relative change of h and q from (h_old, q_old) over dt, per transit time."""
         hs = max(float(self.h.max()), self.h_dry)
-        qs = max(float(np.abs(self.q).max()), hs * math.sqrt(self.gn * hs) * 1e-3)
+        qs = max(float(np.abs(self.q).max()), hs * math.sqrt(self.gn * hs) * Q_FLOOR)
         speed = float(np.max(np.abs(self.u) + np.sqrt(self.gn * self.h)))
         t_ref = self.channel.length / max(speed, 1e-30)
         change = max(float(np.max(np.abs(self.h - h_old))) / hs,
@@ -925,7 +933,7 @@ class Model:
 
 
 # ---------------------------------------------------------------------------------- regimes
-def find_jumps(z: np.ndarray, fr: np.ndarray, eps: float = 0.05) -> list[float]:
+def find_jumps(z: np.ndarray, fr: np.ndarray, eps: float = FR_BAND) -> list[float]:
     """Positions where Fr drops from above ``1 + eps`` to below ``1 - eps`` going downstream
     (shocks), each at the interpolated Fr = 1 crossing."""
     out: list[float] = []
@@ -968,7 +976,7 @@ class Result:
         return d
 
 
-def classify(model: Model, eps: float = 0.05, raised: float = 0.02) -> tuple[str, float | None]:
+def classify(model: Model, eps: float = FR_BAND, raised: float = 0.02) -> tuple[str, float | None]:
     """Regime of the model's current profile (see the module docstring) and the jump position."""
     p = model.profile()
     fr, h, z = p["Fr_gcos"], p["depth"], p["z"]

@@ -60,6 +60,10 @@ from .tables import write_json, write_table
 PROJECT = Path(__file__).resolve().parents[1]
 DEFAULT_CASE = PROJECT / "cases" / "bridging"
 TREATMENTS = ("dry", "prescribed", "coupled")
+SEED_BASE = 10007    # the first prime above 10000 (LIGGGHTS seeds must be primes > 10000)
+SEED_STRIDE = 1000   # run seed index i takes the three primes above SEED_BASE + i * SEED_STRIDE:
+                     # never the next index's (prime gaps there are below 120)
+TERM_GRACE_S = 20    # s a stopped run's processes get after SIGTERM before SIGKILL
 FLOW_COLUMNS = ("t", "n_atoms", "n_upstream", "n_inserted", "n_crossed", "n_removed",
                 "m_inserted", "m_crossed", "m_removed", "m_domain")
 
@@ -76,7 +80,7 @@ def primes_above(n: int, count: int) -> list[int]:
 
 def seeds_for(index: int) -> tuple[int, int, int]:
     """Three distinct prime seeds for run seed ``index`` (0, 1, ...), reproducible."""
-    p = primes_above(10007 + 1000 * index, 3)
+    p = primes_above(SEED_BASE + SEED_STRIDE * index, 3)
     return p[0], p[1], p[2]
 
 
@@ -245,7 +249,7 @@ def execute(spec: RunSpec, case: Path, root: Path, env: dict[str, str], window: 
                 status = d
                 os.killpg(proc.pid, signal.SIGTERM)       # the group this call started
                 try:
-                    proc.wait(timeout=20)
+                    proc.wait(timeout=TERM_GRACE_S)
                 except subprocess.TimeoutExpired:
                     os.killpg(proc.pid, signal.SIGKILL)
                     proc.wait()

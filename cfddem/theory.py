@@ -35,6 +35,9 @@ import numpy as np
 
 from .closures import G
 
+BISECTIONS = 80      # halvings of a bracket: 2^-80 of it, below double round-off
+ROUND_OFF = 1e-12    # relative: the lowest supercritical depth tried, and the slack of E >= 1.5 h_c
+
 
 def critical_ratio(fr: np.ndarray | float) -> np.ndarray | float:
     """``B_crit(F) = F (3/(2+F^2))^(3/2)``: smallest b_c/b_0 passed by smooth flow of Froude F."""
@@ -68,12 +71,12 @@ def smooth_depth(q: np.ndarray | float, b: np.ndarray | float, energy: np.ndarra
     hc = (q / b) ** (2.0 / 3.0)
     f = lambda h: h + q ** 2 / (2.0 * b ** 2 * h ** 2) - e  # noqa: E731
     if branch == "super":
-        lo, hi = np.full(hc.shape, 1e-12) * hc, hc.copy()
+        lo, hi = np.full(hc.shape, ROUND_OFF) * hc, hc.copy()
     elif branch == "sub":
         lo, hi = hc.copy(), np.maximum(e, hc)
     else:
         raise ValueError("branch must be 'super' or 'sub'")
-    for _ in range(80):
+    for _ in range(BISECTIONS):
         mid = 0.5 * (lo + hi)
         pos = f(mid) > 0
         # on the supercritical branch f decreases with h, on the subcritical it increases
@@ -82,7 +85,7 @@ def smooth_depth(q: np.ndarray | float, b: np.ndarray | float, energy: np.ndarra
         else:
             lo, hi = np.where(pos, lo, mid), np.where(pos, mid, hi)
     h = 0.5 * (lo + hi)
-    return np.where(e >= 1.5 * hc * (1 - 1e-12), h, np.nan)
+    return np.where(e >= 1.5 * hc * (1 - ROUND_OFF), h, np.nan)
 
 
 @dataclass
@@ -123,7 +126,7 @@ def jump_position(fr: float, ratio: float) -> tuple[float, float, float, float] 
         return h1 + q ** 2 / (2.0 * b ** 2 * h1 ** 2)
 
     lo, hi = ratio, 1.0                       # e1(lo) >= e_req >= e1(hi)
-    for _ in range(80):
+    for _ in range(BISECTIONS):
         mid = 0.5 * (lo + hi)
         lo, hi = (mid, hi) if e1(mid) > e_req else (lo, mid)
     bj = 0.5 * (lo + hi)
