@@ -41,6 +41,12 @@ from cfddem.shallow import CONSTANTS, G, load_constants
 
 NAME = re.compile(r"phi([0-9.]+)_H([0-9.eE+-]+)\.dat$")
 COLUMNS = ["phi_deg", "H_m", "t_s", "u_m_s", "h_m", "Fr", "mu_eff", "alpha"]
+C_GRID = (-4, 2, 61)     # log10 range and points of the coarse search for c = beta/A (ten a
+                         # decade): c is the one nonlinear constant, tan d1 and tan d2 linear
+GOLDEN_STEPS = 60        # golden-section steps on the bracket: 0.618^60 ~ 3e-13 of it
+#: (h [m], Fr) where the fit's bootstrap spread is reported: the layers of
+#: cases/shallowCalibration (DEPTHS) at the chute's Froude numbers
+SPREAD_AT = [(h, fr) for h in (0.003, 0.005, 0.008) for fr in (1.0, 2.0, 3.0)]
 
 
 def read_run(path: Path) -> tuple[float, float, np.ndarray]:
@@ -95,12 +101,12 @@ def _lsq(c: float, h: np.ndarray, fr: np.ndarray, mu: np.ndarray, dp: float
 
 def fit(h: np.ndarray, fr: np.ndarray, mu: np.ndarray, dp: float) -> dict[str, float]:
     """The law's constants: c over a log grid, then golden section on the best bracket."""
-    grid = np.logspace(-4, 2, 61)
+    grid = np.logspace(*C_GRID)
     ss = [_lsq(c, h, fr, mu, dp)[2] for c in grid]
     i = int(np.argmin(ss))
     lo, hi = math.log(grid[max(i - 1, 0)]), math.log(grid[min(i + 1, len(grid) - 1)])
     phi_g = 0.5 * (math.sqrt(5.0) - 1.0)
-    for _ in range(60):
+    for _ in range(GOLDEN_STEPS):
         a, b = hi - phi_g * (hi - lo), lo + phi_g * (hi - lo)
         if _lsq(math.exp(a), h, fr, mu, dp)[2] < _lsq(math.exp(b), h, fr, mu, dp)[2]:
             hi = b
@@ -228,7 +234,7 @@ def main(argv: Sequence[str] | None = None) -> int:
         return 2
     table = np.vstack(rows)
     p = fit(table[:, 4], table[:, 5], table[:, 6], a.dp)
-    points = [(h, fr) for h in (0.003, 0.005, 0.008) for fr in (1.0, 2.0, 3.0)]
+    points = SPREAD_AT
     err, mu_std = bootstrap(per_run, a.dp, a.bootstrap, a.seed, points)
     resid = table[:, 6] - law(p, table[:, 4], table[:, 5], a.dp)
     result = {

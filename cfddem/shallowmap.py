@@ -53,6 +53,7 @@ UPSTREAM_OVER_L = 0.116 / 0.204
 #: contraction length in inflow depths (any: the inviscid/balanced problem is scale free)
 L_OVER_H0 = 10.0
 HISTORIES = ("dry", "filled")
+STEADY_TOL = 1e-5    # run_steady's residual (its own default): a regime needs no finer profile
 SETTINGS = ("none", "coulomb")
 MARKERS = {"supercritical": ("o", "C2"), "jump-contraction": ("^", "C1"),
            "jump-upstream": ("s", "C4"), "jump-downstream": ("v", "C5"),
@@ -95,7 +96,7 @@ def model_point(F0: float, ratio: float, setting: str = "none", phi: float = 19.
 
     # from an empty chute a choked inlet is final (the bore has drowned the gate and nothing
     # can wash it out below B_crit); a filled start begins choked, so it marches on
-    st = m.run_steady(1e-5, t_max=t_transits * ch.length / (F0 + 1.0),
+    st = m.run_steady(STEADY_TOL, t_max=t_transits * ch.length / (F0 + 1.0),
                       stop=stop if history == "dry" else None)
     regime, zj = classify(m)
     return Point(setting, angle, F0, ratio, history, regime,
