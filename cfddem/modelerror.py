@@ -1,7 +1,10 @@
 """Speed against error of the chute's model levels, each against the DEM run of the same set-up.
 
-``python -m cfddem.modelerror --dem PROFILES.csv [--dem-cost SECONDS] --ratio B
+``python -m cfddem.modelerror --dem PROFILES.csv [--dem-cost SECONDS] --ratio B | --geometry CASE
 --model LABEL=DIR ... --out TABLE.csv``
+
+``--geometry``: the DEM case's ``dem/mesh/geometry.json`` (or the case folder), whose b_c/b_0
+and inclination stand in for ``--ratio`` and ``--angle``.
 
 Levels: the inviscid 1-D theory (:func:`cfddem.theory.predict`, fed the DEM's own Froude
 number u/sqrt(g cos(phi) h) at the contraction's entrance), and every ``--model LABEL=DIR``, a
@@ -29,12 +32,13 @@ import numpy as np
 from cfddem import theory
 from cfddem.chuteresults import END, ENTRANCE, window_mean
 from cfddem.compare import error_norms, interpolate
-from cfddem.shallow import FR_BAND, find_jumps
+from cfddem.shallow import FR_BAND, find_jumps, read_chute
 from cfddem.tables import read_table
 
 FIELDS = ["level", "regime", "Fr_entrance", "Fr_end", "dFr_entrance", "dFr_end",
           "L1_rel_depth", "L1_rel_u", "L1_rel_Fr", "cost_s", "cost_note"]
 SPAN = (-0.5, 0.98)
+ANGLE = 19.0         # the chute paper's inclination [deg], without --angle or --geometry
 
 
 def dem_regime(xl: np.ndarray, fr: np.ndarray) -> str:
@@ -72,12 +76,22 @@ def main(argv: Sequence[str] | None = None) -> int:
     ap.add_argument("--dem", type=Path, required=True, help="the DEM run's profiles CSV")
     ap.add_argument("--dem-cost", type=float, help="the DEM run's cost [core seconds]")
     ap.add_argument("--dem-note", default="", help="what the DEM cost is (ranks, wall time)")
-    ap.add_argument("--ratio", type=float, required=True, help="b_c/b_0")
-    ap.add_argument("--angle", type=float, default=19.0, help="inclination [deg] (default 19)")
+    ap.add_argument("--ratio", type=float, help="b_c/b_0 (default: the --geometry's)")
+    ap.add_argument("--angle", type=float, help=f"inclination [deg] (default: the --geometry's, "
+                    f"else {ANGLE:g})")
+    ap.add_argument("--geometry", metavar="PATH", help="the DEM case's dem/mesh/geometry.json "
+                    "(or the case folder): b_c/b_0 and inclination")
     ap.add_argument("--model", action="append", default=[], metavar="LABEL=DIR")
     ap.add_argument("--out", type=Path, required=True)
     a = ap.parse_args(argv)
     try:
+        if a.geometry is not None:
+            chute = read_chute(a.geometry)[0]
+            a.ratio = chute.exit_ratio if a.ratio is None else a.ratio
+            a.angle = chute.inclination if a.angle is None else a.angle
+        if a.ratio is None:
+            raise ValueError("give --ratio or --geometry (b_c/b_0)")
+        a.angle = ANGLE if a.angle is None else a.angle
         dem, _ = read_table(a.dem)
         for k in ("x/L", "depth", "u", "Fr"):
             if k not in dem:

@@ -7,6 +7,8 @@ theory's row carries the regime of the DEM's entrance Froude number.
 from __future__ import annotations
 
 import csv
+import dataclasses
+import json
 
 import numpy as np
 import pytest
@@ -15,6 +17,7 @@ from cfddem import theory
 from cfddem.modelerror import main
 from cfddem.shallow import main as shallow
 from cfddem.tables import read_table, write_table
+from meshes.chute import PRESETS, Chute
 
 
 @pytest.fixture(scope="module")
@@ -59,3 +62,28 @@ def test_bad_input(tmp_path, capsys):
     assert main(["--dem", str(tmp_path / "none.csv"), "--ratio", "0.4", "--out",
                  str(tmp_path / "t.csv")]) == 2
     assert "none.csv" in capsys.readouterr().err
+
+
+def test_geometry_gives_ratio_and_angle(model, tmp_path):
+    """--geometry: the case's b_c/b_0 and inclination, the same table as typing them."""
+    chute = Chute(**PRESETS["chute-wet"])
+    (tmp_path / "case/dem/mesh").mkdir(parents=True)
+    (tmp_path / "case/dem/mesh/geometry.json").write_text(json.dumps(
+        {"family": "Chute", "parameters": dataclasses.asdict(chute)}))
+    dem = model / "profile_coulomb.csv"
+    typed, read = tmp_path / "typed.csv", tmp_path / "read.csv"
+    assert main(["--dem", str(dem), "--ratio", "0.417", "--angle", "19", "--model",
+                 f"m={model}", "--out", str(typed)]) == 0
+    assert main(["--dem", str(dem), "--geometry", str(tmp_path / "case"), "--model",
+                 f"m={model}", "--out", str(read)]) == 0
+    strip = [{k: v for k, v in r.items() if k != "cost_s"} for r in rows(typed).values()]
+    assert strip == [{k: v for k, v in r.items() if k != "cost_s"} for r in rows(read).values()]
+
+
+def test_ratio_or_geometry_is_needed(model, tmp_path, capsys):
+    assert main(["--dem", str(model / "profile_coulomb.csv"), "--out",
+                 str(tmp_path / "t.csv")]) == 2
+    assert "--ratio or --geometry" in capsys.readouterr().err
+    assert main(["--dem", str(model / "profile_coulomb.csv"), "--geometry", str(tmp_path),
+                 "--out", str(tmp_path / "t.csv")]) == 2
+    assert "dem/mesh/geometry.json" in capsys.readouterr().err
