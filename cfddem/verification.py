@@ -49,6 +49,10 @@ from .settling import schiller_naumann_ode, settling_errors
 from .tables import write_table
 
 CP, TP = "constant/couplingProperties", "constant/transportProperties"
+STOPPED = 0.05       # lubricationPair: compared while the reference speed is above this times
+                     # v0; past it the pair has (nearly) stopped and the relative error is noise
+BED_SETTLED = 0.2    # fluidizedBed: s after which the bed has expanded (its test's T_FROM)
+BED_SMOOTHING = 50   # fluidizedBed figure: bed samples in the running mean of the pressure drop
 
 
 def entry(case: Path, file: str, *keys: str):
@@ -154,9 +158,9 @@ def lubrication_pair(case: Path, out: Path) -> dict[str, object]:
     rho_f, nu = _number(case, TP, "rho"), _number(case, TP, "nu")
     t, h, v = np.loadtxt(case / "dem/out/pair.txt", comments="#", unpack=True, ndmin=2)
     v_ref = approach_speed(h, v0, h0, hc, d, rho_p, rho_f, nu)
-    moving = v_ref > 0.05 * v0                      # until the pair has (nearly) stopped
+    moving = v_ref > STOPPED * v0
     err = float(np.max(np.abs(v[moving] - v_ref[moving])) / v0)
-    summary = {"max error (of v0, while v > 0.05 v0)": err, "min gap [m]": float(h.min()),
+    summary = {f"max error (of v0, while v > {STOPPED:g} v0)": err, "min gap [m]": float(h.min()),
                "v0 [m/s]": v0, "h0 [m]": h0, "h_c [m]": hc,
                "reference": "Stokes lubrication (cfddem.lubrication)"}
     write_table(out / "verification.csv", {"t [s]": t, "gap [m]": h, "v_run [m/s]": v,
@@ -193,7 +197,7 @@ def fluidized_bed(case: Path, out: Path) -> dict[str, object]:
                dt_dem=_number(case, CP, "dem", "timeStep"))
     g = _gravity(case)
     tb, zc = read_bed_height(case, bed["dt_dem"])
-    t_from = min(0.2, 0.5 * float(tb[-1]))
+    t_from = min(BED_SETTLED, 0.5 * float(tb[-1]))
     r = evaluate(case, t_from=t_from, g=g, **bed)
     area = bed["width"] ** 2
     eps = bed_void_fraction(zc, bed["n"], bed["d"], area)
@@ -217,12 +221,12 @@ def fluidized_bed(case: Path, out: Path) -> dict[str, object]:
         "eps_run": eps, "eps_reference": np.full_like(tb, eps_rz)}, summary)
     plt, fig, (a1, a2) = _figure(2)
     ok = np.isfinite(dp_b)
-    w = np.ones(50)                                  # 50 bed samples
+    w = np.ones(BED_SMOOTHING)
     smooth = (np.convolve(np.where(ok, dp_b, 0), w, "same")
               / np.maximum(np.convolve(ok.astype(float), w, "same"), 1))
     step = 1e3 * float(np.median(np.diff(tb)))
     a1.plot(tb, dp_b, "-", lw=0.5, color="C0", alpha=0.35, label=f"run, {step:.3g} ms means")
-    a1.plot(tb, smooth, "-", lw=1.2, color="C0", label=f"run, {50 * step:.3g} ms running mean")
+    a1.plot(tb, smooth, "-", lw=1.2, color="C0", label=f"run, {BED_SMOOTHING * step:.3g} ms running mean")
     a1.axhline(dp_ref, color="k", lw=1, label=f"buoyant weight / A = {dp_ref:.1f} Pa")
     a1.axhline(r["dp_fr"], color="C0", ls="--", lw=1,
                label=f"run, mean t ≥ {t_from:g} s: {r['dp_fr']:.1f} Pa")
