@@ -40,6 +40,11 @@ from .dump import Frame, iter_frames
 from .tables import write_json, write_table
 
 AX = "xyz"
+ARCH_BAND = 6.0      # largest radii upstream of the plane searched for the arch (three diameters:
+                     # an arch is a layer or two above the opening)
+ARCH_MARGIN = 2.0    # largest radii beside the opening's edges a particle may sit and still count
+STEP_COST = 1e-3     # of the mean radius: each particle's cost beyond its distance from the plane,
+                     # so that of two chains equally close the one with fewer particles wins
 
 
 @dataclass
@@ -87,9 +92,9 @@ def find_arch(frame: Frame, op: Opening, band: float | None = None, contact_tol:
     r = frame.radius(diameter)
     ids = frame["id"] if "id" in frame else np.arange(len(frame), dtype=float)
     dist = -op.direction * (pos[:, op.flow_axis] - op.plane)          # >0 upstream
-    band = band if band is not None else 6.0 * float(np.max(r)) if r.size else 0.0
+    band = band if band is not None else ARCH_BAND * float(np.max(r)) if r.size else 0.0
     lat = pos[:, op.lateral_axis]
-    margin = 2.0 * (float(np.max(r)) if r.size else 0.0)
+    margin = ARCH_MARGIN * (float(np.max(r)) if r.size else 0.0)
     sel = (dist > -0.5 * r) & (dist < band) & (lat > op.lo - margin) & (lat < op.hi + margin)
     idx = np.nonzero(sel)[0]
     if idx.size == 0:
@@ -101,7 +106,7 @@ def find_arch(frame: Frame, op: Opening, band: float | None = None, contact_tol:
     right = lat[idx] + rr >= op.hi
     if not left.any() or not right.any():
         return None
-    cost = d + 1e-3 * float(np.mean(rr))
+    cost = d + STEP_COST * float(np.mean(rr))
     best = np.full(idx.size, np.inf)
     prev = np.full(idx.size, -1)
     heap = []
