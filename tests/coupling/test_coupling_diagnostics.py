@@ -74,6 +74,22 @@ def test_table_is_the_log_and_a_restart_appends(tmp_path, ranks):
     assert diagnostics.timing(case)["startTime"] == pytest.approx(0.001)
 
 
+def test_one_row_per_coupling_interval_of_several_cfd_steps(tmp_path):
+    """Two CFD steps per coupling interval: a row per interval, its fluid time both steps'."""
+    case = copy_case("smokeBox", tmp_path)
+    set_entry(case, "system/controlDict", "deltaT", 5e-5)
+    set_entry(case, "system/controlDict", "writeInterval", 10)
+    run(["./Allrun"], cwd=case)
+    log = (case / "log.vansDemFoam").read_text()
+    t = diagnostics.table(case)
+    assert len(re.findall(r"^Time = ", log, re.M)) == 20
+    assert len(t["time"]) == len(log_steps(log)) == 10
+    # the coupling steps are the first CFD step of each interval
+    assert t["time"] == pytest.approx(5e-5 + 1e-4 * np.arange(10), rel=1e-9)
+    timing = diagnostics.timing(case)
+    assert sum(t["fluid"]) == pytest.approx(timing["stages"]["fluid"]["seconds"], rel=1e-6)
+
+
 # ranks, DEM processor grid (None: aligned with OpenFOAM's; "2 1 1": the sphere is held by
 # the rank whose cells it is not in, so every step it is routed and its force sent back)
 @pytest.mark.parametrize("ranks,grid", [(1, None), (2, "2 1 1")])

@@ -16,6 +16,7 @@ import numpy as np
 import pytest
 from foamlib import FoamFieldFile
 
+from cfddem import diagnostics
 from cfddem.closures import G
 from cfddem.foamcase import log_numbers, run, set_entries, set_entry
 
@@ -111,8 +112,8 @@ def test_hard_case(tmp_path, name, mesh, edits, end, error):
 
     assert "End\n" in log, log[-3000:]
     assert steps and steps[-1] == pytest.approx(end)
-    n = log_numbers(log, "Coupling: particles")
-    atoms = log_numbers(log, "of DEM atoms")
+    coupling_steps = diagnostics.table(case)
+    n, atoms = list(coupling_steps["particles"]), list(coupling_steps["demAtoms"])
     assert n[0] > 0 and set(n) == {n[0]} and set(atoms) == {n[0]}
     t = f"{end:g}"
     U, p = field(case, t, "U"), field(case, t, "p")

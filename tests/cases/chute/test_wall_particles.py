@@ -12,6 +12,7 @@ import re
 import numpy as np
 import pytest
 
+from cfddem import diagnostics
 from cfddem.dump import iter_dump
 from cfddem.foamcase import copy_case, run
 
@@ -93,8 +94,7 @@ def test_coupling_leaves_the_wall_particles_out(wall_run):
     name, case, geo, frames, walls = wall_run
     if name != "chuteSlurry":
         pytest.skip("dry: no coupling")
-    log = (case / "log.vansDemFoam").read_text(errors="replace")
-    m = re.findall(r"Coupling: particles (\d+) of DEM atoms (\d+)", log)
-    assert m
-    coupled, atoms = (int(v) for v in m[-1])
+    steps = diagnostics.table(case)
+    assert len(steps["time"])
+    coupled, atoms = int(steps["particles"][-1]), int(steps["demAtoms"][-1])
     assert atoms - coupled == len(walls), f"{name}: {atoms - coupled} atoms uncoupled"

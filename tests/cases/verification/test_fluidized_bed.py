@@ -3,6 +3,8 @@ water, 0.03 m/s, about 4 U_mf), coupled, against physics nobody here wrote
 (cfddem/fluidbed.py):
 - the frictional pressure drop equals the buoyant weight of the bed per area (exact at
   steady fluidization, whatever the drag law), within TOL_DP;
+- the force of the fluid on the beads (libcoupling's diagnostics table: drag + buoyancy in
+  formulation B) carries their weight on average, within TOL_DP (measured 0.10 %, serial);
 - the bed expansion against Richardson-Zaki (semi-empirical: it judges the drag closure),
   within the tolerance of each row: a regression check (marker `regression`), the tolerance
   set from the value measured when the row was written;
@@ -10,12 +12,16 @@ water, 0.03 m/s, about 4 U_mf), coupled, against physics nobody here wrote
   fraction is fixedValue 1: a bed touching the inlet does not throttle it)."""
 from __future__ import annotations
 
+import math
+
 import numpy as np
 import pytest
 from foamlib import FoamFieldFile
 
+from cfddem import diagnostics
+from cfddem.closures import G
 from cfddem.fluidbed import evaluate
-from cfddem.foamcase import copy_case, log_numbers, run, set_entry
+from cfddem.foamcase import copy_case, run, set_entry
 
 CP = "constant/couplingProperties"
 BED = dict(n=2025, d=1e-3, rho_p=2500.0, rho_f=1000.0, nu=1e-6, width=0.01, length=0.06,
@@ -48,9 +54,21 @@ def bed(request, tmp_path_factory):
 
 def test_pressure_drop_is_the_buoyant_weight(bed):
     name, case, r, _ = bed
-    log = (case / "log.vansDemFoam").read_text()
-    assert set(log_numbers(log, "Coupling: particles")[1:]) == {BED["n"]}
+    assert set(diagnostics.table(case)["particles"][1:]) == {BED["n"]}
     assert r["dp_error"] < TOL_DP
+
+
+def test_fluid_carries_the_bed(bed):
+    """Formulation B: the force the fluid exerts on the beads (drag + buoyancy, libcoupling's
+    table) carries their weight, on average over the fluidized state."""
+    name, case, r, _ = bed
+    t = diagnostics.table(case)
+    late = t["time"] >= T_FROM
+    weight = BED["n"] * BED["rho_p"] * math.pi / 6 * BED["d"] ** 3 * G
+    err = abs(np.mean(t["Fz"][late]) - weight) / weight
+    print(f"{name}: fluid force on the beads {np.mean(t['Fz'][late]):.4e} N, weight {weight:.4e} N "
+          f"({100 * err:.2f} %)")
+    assert err < TOL_DP
 
 
 def test_inflow_is_the_inlet_velocity(bed):
