@@ -42,6 +42,7 @@ def window_mean(xl: np.ndarray, y: np.ndarray, lo: float, hi: float) -> float:
 
 
 PROJECT = Path(__file__).resolve().parents[1]
+DPI = 120            # the results folder's PNGs (several panels each: kept smaller than plots.DPI)
 
 
 def paper_froude(case: Path) -> dict[float, float]:
@@ -173,7 +174,7 @@ def plots(runs, out: Path) -> None:
         axes[-1].set_xlabel(label("z"))
         axes[0].set_title(title)
         fig.tight_layout()
-        _save(fig, out / name, 120)
+        _save(fig, out / name, DPI)
 
     panel_figure(["alpha", "depth"], "fig3.png",
                  "cross-sectional solid fraction and depth (Fig. 3 style)")

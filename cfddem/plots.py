@@ -54,6 +54,8 @@ QUANTITIES: dict[str, tuple[str, str]] = {
 # units of dump columns by prefix, for the extra averaged fields (--fields)
 _PREFIX_UNITS = (("omega", "1/s"), ("v", "m/s"), ("f", "N"), ("t", "N m"))
 STYLES = ["-", "--", ":", "-."]
+DPI = 130            # the profile and overlay PNGs: screen resolution, some room to zoom
+SERIES_DPI = 110     # the time-series PNG: coarser, read for its trends
 MARK_STYLE = {"contraction start": ("0.35", "--"), "contraction end": ("0.35", ":")}
 
 
@@ -157,7 +159,7 @@ def plot_profiles(runs: Sequence[tuple[Mapping[str, np.ndarray], str]], path: st
                   coord: str = "z", title: str = "",
                   marks: Sequence[tuple[float, str]] = ()) -> Path:
     """:func:`profiles_figure` written to ``path`` (PNG)."""
-    return _save(profiles_figure(runs, quantities, coord, title, marks), path, 130)
+    return _save(profiles_figure(runs, quantities, coord, title, marks), path, DPI)
 
 
 def overlay_figure(x_run: np.ndarray, y_run: np.ndarray, refs: Sequence[dict], quantity: str,
@@ -191,7 +193,7 @@ def plot_overlay(x_run: np.ndarray, y_run: np.ndarray, refs: Sequence[dict], pat
                  quantity: str, coord: str, run_label: str = "run",
                  marks: Sequence[tuple[float, str]] = ()) -> Path:
     """:func:`overlay_figure` written to ``path`` (PNG)."""
-    return _save(overlay_figure(x_run, y_run, refs, quantity, coord, run_label, marks), path, 130)
+    return _save(overlay_figure(x_run, y_run, refs, quantity, coord, run_label, marks), path, DPI)
 
 
 def series_figure(t: np.ndarray, series: Mapping[str, np.ndarray],
@@ -218,7 +220,7 @@ def plot_series(t: np.ndarray, series: Mapping[str, np.ndarray], path: str | Pat
                 t_steady: float | None = None, window: tuple[float, float] | None = None,
                 labels: Mapping[str, str] | None = None) -> Path:
     """:func:`series_figure` written to ``path`` (PNG)."""
-    return _save(series_figure(t, series, t_steady, window, labels), path, 110)
+    return _save(series_figure(t, series, t_steady, window, labels), path, SERIES_DPI)
 
 
 def runs_figure(profiles: Sequence[str | Path], labels: Sequence[str] | None = None,
@@ -255,7 +257,7 @@ def main(argv: Sequence[str] | None = None) -> int:
     if a.labels and len(a.labels) != len(a.profiles):
         p.error("give one label per profile file")
     fig = runs_figure(a.profiles, a.labels, a.quantities.split(","), a.coord, a.title)
-    print(_save(fig, a.output, 130))
+    print(_save(fig, a.output, DPI))
     return 0
 
 
