@@ -20,6 +20,7 @@ T = TypeVar("T")
 
 WINDOW_FRACTION = 0.05
 MIN_WINDOW = 30.0       # [s]
+REDRAW = 0.2            # [s] between redraws on a terminal: at most 5 a second
 
 
 def hms(seconds: float | None) -> str:
@@ -70,8 +71,8 @@ class ProgressBar:
         # keep the newest sample that is still at least one window old
         while len(self._samples) > 2 and now - self._samples[1][0] >= window:
             self._samples.popleft()
-        # a terminal is redrawn at most 5 times a second (StatusLine spaces the other lines)
-        if self._shown_at is None or now - self._shown_at >= 0.2 or self.n >= self.total:
+        # a terminal is redrawn at most every REDRAW s (StatusLine spaces the other lines)
+        if self._shown_at is None or now - self._shown_at >= REDRAW or self.n >= self.total:
             self._shown_at = now
             self._line.show(self.text())
 

@@ -13,6 +13,8 @@ import time
 from collections.abc import Callable
 from typing import TextIO
 
+MIN_COLUMNS = 20     # a line is never cut shorter than this, however narrow the terminal says it is
+
 
 class StatusLine:
     def __init__(self, stream: TextIO | None = None, every: float = 10.0,
@@ -28,7 +30,7 @@ class StatusLine:
     def show(self, text: str) -> None:
         self._latest = text
         if self.tty:
-            text = text[:max(20, shutil.get_terminal_size().columns - 1)]
+            text = text[:max(MIN_COLUMNS, shutil.get_terminal_size().columns - 1)]
             self.stream.write("\r" + text + " " * max(0, self._width - len(text)))
             self._width = len(text)
             self._written = text
