@@ -25,7 +25,8 @@ import numpy as np
 import pytest
 from foamlib import FoamFieldFile
 
-from cfddem.foamcase import copy_case, log_numbers, run, set_entry
+from cfddem import diagnostics
+from cfddem.foamcase import copy_case, run, set_entry
 from cfddem.settling import schiller_naumann_ode
 
 CP = "constant/couplingProperties"
@@ -79,9 +80,10 @@ def test_settling_sphere_with_smoothing(tmp_path, row):
     run(["./Allrun"] + (["parallel"] if ranks > 1 else []), cwd=case, timeout=600)
 
     log = (case / "log.vansDemFoam").read_text()
-    assert log_numbers(log, "Coupling: particles")[-1] == 1, "the sphere left the mesh"
+    steps = diagnostics.table(case)
+    assert steps["particles"][-1] == 1, "the sphere left the mesh"
     assert ("Coupling: smoothing diffusion" in log) == (bandwidth is not None)
-    assert max(log_numbers(log, "volume error")) < 1e-12
+    assert max(steps["volumeError"]) < 1e-12
     data = np.loadtxt(case / "dem/out/particle.txt")
     t_sim, v_sim = data[:, 0], -data[:, 1]
     t, v, ut = schiller_naumann_ode(D, RHO_P, RHO_F, NU, T_END)
@@ -127,10 +129,11 @@ def test_particle_volume_conserved_with_smoothing(tmp_path, row):
 
     log = (case / "log.vansDemFoam").read_text()
     assert "Coupling: smoothing diffusion" in log
-    assert max(log_numbers(log, "volume error")) < 1e-12
-    assert log_numbers(log, "floored cells")[-1] == 0
-    n = log_numbers(log, "Coupling: particles")[-1]
-    assert n == log_numbers(log, "of DEM atoms")[-1]
+    steps = diagnostics.table(case)
+    assert max(steps["volumeError"]) < 1e-12
+    assert steps["flooredCells"][-1] == 0
+    n = steps["particles"][-1]
+    assert n == steps["demAtoms"][-1]
 
     eps = np.asarray(FoamFieldFile(case / "0.001/voidfraction").internal_field, float)
     v_particles = n * math.pi / 6 * D**3
@@ -155,11 +158,12 @@ def test_momentum_exchanged_with_smoothing(tmp_path, ranks):
 
     log = (case / "log.vansDemFoam").read_text()
     assert "Coupling: smoothing diffusion" in log
-    errors = log_numbers(log, "momentum error")
+    errors = diagnostics.table(case)["momentumError"]
     assert len(errors) >= 10
     print(f"np{ranks}: largest momentum error {max(errors):.2e}")
     assert max(errors) < 1e-8      # regression check: measured 1.2e-9 serial, 9e-10 on 2 ranks
     assert "smoothing (part of void fraction and forces)" in log
+    assert diagnostics.timing(case)["smoothing"]["seconds"] > 0
 
 
 # ---------------------------------------------------------------------------
@@ -194,9 +198,10 @@ def test_fluidized_bed_with_smoothing(tmp_path, row):
 
     log = (case / "log.vansDemFoam").read_text()
     assert "Coupling: smoothing diffusion" in log
-    assert set(log_numbers(log, "Coupling: particles")[1:]) == {BED["n"]}
-    assert max(log_numbers(log, "volume error")) < 1e-12
-    assert max(log_numbers(log, "momentum error")) < 1e-8
+    steps = diagnostics.table(case)
+    assert set(steps["particles"][1:]) == {BED["n"]}
+    assert max(steps["volumeError"]) < 1e-12
+    assert max(steps["momentumError"]) < 1e-8
     r = evaluate(case, t_from=t_from, **BED)
     eps_change = abs(r["eps_bed"] - EPS_UNSMOOTHED) / EPS_UNSMOOTHED
     print(f"{name}: dP_fr {r['dp_fr']:.2f} Pa vs {r['dp_theory']:.2f} Pa (error "
@@ -244,3 +249,4 @@ def test_default_is_no_smoothing(tmp_path):
     log = (case / "log.vansDemFoam").read_text()
     assert "Coupling: smoothing none" in log
     assert "smoothing (part of" not in log
+    assert "smoothing" not in diagnostics.timing(case)
