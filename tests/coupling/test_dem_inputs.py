@@ -16,7 +16,8 @@ import re
 import numpy as np
 import pytest
 
-from cfddem.foamcase import copy_case, log_numbers, remove_entry, run, set_entry
+from cfddem import diagnostics
+from cfddem.foamcase import copy_case, remove_entry, run, set_entry
 
 CP = "constant/couplingProperties"
 RHO = 2600.0
@@ -203,7 +204,7 @@ def test_soft_modulus_in_the_dictionary_runs(tmp_path):
     set_entry(case, CP, "dem/variables/youngsModulus", 1e6)
     proc = solve(case)
     assert "soft_particles yes" in proc.stdout
-    assert set(log_numbers(proc.stdout, "Coupling: particles")) == {2025}   # the lattice
+    assert set(diagnostics.table(case)["particles"]) == {2025}   # the lattice
 
 
 def test_soft_modulus_typed_in_the_input_says_where_it_belongs(tmp_path):
