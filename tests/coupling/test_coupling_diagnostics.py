@@ -90,6 +90,19 @@ def test_one_row_per_coupling_interval_of_several_cfd_steps(tmp_path):
     assert sum(t["fluid"]) == pytest.approx(timing["stages"]["fluid"]["seconds"], rel=1e-6)
 
 
+def test_a_clean_stop_writes_the_summary(tmp_path):
+    """stopAt writeNow (what a user sets to stop a run cleanly): the run ends after its first
+    step, with that step's row, the checkpoint of that time and the timing summary."""
+    case = copy_case("smokeBox", tmp_path)
+    set_entry(case, "system/controlDict", "stopAt", "writeNow")
+    run(["./Allrun"], cwd=case)
+    t = diagnostics.table(case)
+    assert t["time"] == pytest.approx([1e-4])
+    timing = diagnostics.timing(case)
+    assert timing["couplingSteps"] == 1 and timing["endTime"] == pytest.approx(1e-4)
+    assert (case / "0.0001").is_dir()
+
+
 # ranks, DEM processor grid (None: aligned with OpenFOAM's; "2 1 1": the sphere is held by
 # the rank whose cells it is not in, so every step it is routed and its force sent back)
 @pytest.mark.parametrize("ranks,grid", [(1, None), (2, "2 1 1")])
