@@ -417,7 +417,7 @@ def test_fig4_chute(law, regime):
     assert res.steady.converged
     assert abs(res.mass_balance) < 1e-8
     np.testing.assert_allclose(res.profile["q_solid"], 0.25 * 0.17 * 0.011 * 0.06, rtol=2e-2)
-    assert cpu < 5.0     # ~0.1-1 s; generous for a loaded machine
+    print(f"{law}: {regime}, {cpu:.2f} s of CPU (its cost is measured in bench: model_levels)")
 
 
 def test_command_writes_profiles_reference_and_png(tmp_path):

@@ -1,4 +1,4 @@
-"""Hard cases of the coupled solver (issue 10, "Hard-case suite"): each a small edit of
+"""Hard cases of the coupled solver: each a small edit of
 tests/solvers/hardCases/column (a column of water, flow upwards, particles on a lattice),
 run to its end. Each must finish without NaN/Inf in U and p, with both void fractions (the
 particles' `voidfraction`, the fluid's rate-limited `voidfractionFluid`) within
