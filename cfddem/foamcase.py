@@ -90,12 +90,27 @@ def kill_tree(pid: int) -> None:
             pass
 
 
+_OUTPUTS = shutil.ignore_patterns("log.*", "processor*", "polyMesh", "out", "restart")
+
+
+def _is_time_folder(name: str) -> bool:
+    """A written time (0.5, 1, 1e-05), not the initial 0/ nor a source named with a digit (2d)."""
+    try:
+        return float(name) != 0
+    except ValueError:
+        return False
+
+
+def _sources_only(folder: str, names: list[str]) -> set[str]:
+    return set(_OUTPUTS(folder, names)) | {n for n in names if _is_time_folder(n)}
+
+
 def copy_case(name: str, dest: Path) -> Path:
-    """Copy cases/<name> (sources only) to dest/<basename>."""
+    """Copy cases/<name> (sources only: no logs, processor or time folders, meshes or DEM
+    output) to dest/<basename>."""
     src = CASES / name
     target = dest / Path(name).name
-    shutil.copytree(src, target, ignore=shutil.ignore_patterns(
-        "log.*", "processor*", "[1-9]*", "0.[0-9]*", "polyMesh", "out"))
+    shutil.copytree(src, target, ignore=_sources_only)
     return target
 
 
