@@ -23,7 +23,9 @@ from slurmcluster import SlurmCluster, missing_programs
 pytestmark = pytest.mark.slow
 
 TINY_END = 0.1      # s: the small preset's chute to 0.1 s (about 40 s on 2 ranks)
-CUT_END = 0.8       # s: 2.5 min or more of solver on 2 ranks, past the signal at 30-90 s
+# s: long enough that the run cannot end before the signal (30-90 s after the start) on a fast,
+# idle machine (0.8 s took 42 s of solver at load 5: the signal came after the end)
+CUT_END = 3.2
 
 
 @pytest.fixture(scope="module")
@@ -169,7 +171,7 @@ def test_time_limit_checkpoint_and_continuation(cluster, dry_job, tmp_path):
     subprocess.run(["scontrol", "update", f"JobId={second}", "TimeLimit=15"],
                    env=cluster.env(), check=True, timeout=30)
     rec1 = cluster.wait(first, timeout=300)
-    rec2 = cluster.wait(second, timeout=600)
+    rec2 = cluster.wait(second, timeout=1200)
     wall = time.monotonic() - t0
     log1, log2 = _log(run, first), _log(run, second)
     print(f"cut run to {CUT_END} s: job {first} {rec1['JobState']} after {rec1['RunTime']}, "
