@@ -55,18 +55,7 @@ def test_particles_thrown_at_the_contraction_stay_in_the_fluid_mesh(built, tmp_p
     start = np.array([[bz - 1.5 * d, 0.3 * p.height, z], [-(bz - 1.5 * d), 0.3 * p.height, z],
                       [0.0, 0.5 * p.height, 0.5 * z]])
     vel = [(0.5, 0.0, 0.0), (-0.5, 0.0, 0.0), (0.0, 0.5, 0.0)]
-    lo, hi = prism.bounds()
-    text = LIGGGHTS_INPUT.format(
-        lo=lo - 5 * d, hi=hi + 5 * d, skin=0.5 * d, g_mag=G, g=np.array(p.gravity()) / G,
-        stl=r.stl["allWalls"], d=d,
-        atoms="\n".join(f"create_atoms 1 single {x} {y} {zz} units box" for x, y, zz in start),
-        velocities="\n".join(f"set atom {i + 1} vx {v[0]} vy {v[1]} vz {v[2]}"
-                             for i, v in enumerate(vel)))
-    (tmp_path / "in.drop").write_text(text)
-    proc = subprocess.run(["liggghts", "-in", "in.drop", "-log", "log.liggghts"], cwd=tmp_path,
-                          capture_output=True, text=True, timeout=120)
-    assert proc.returncode == 0, proc.stdout[-2000:]
-    frames = _read_dump(tmp_path / "dump.drop")
+    frames = _throw(tmp_path, p, r, start, vel)
     assert len(frames) > 100 and all(len(f) == 3 for f in frames)
     x = np.stack(frames)                                     # (frames, particles, 3)
     radius = 0.5 * d
@@ -88,6 +77,19 @@ def test_particles_thrown_at_the_wedges_blunt_ends_stay_in_the_fluid_mesh(built,
     start = np.array([[xb, 0.3 * p.height, z1 + 1.5 * d], [-xb, 0.3 * p.height, z1 + 1.5 * d],
                       [b0 - 1.5 * d, 0.3 * p.height, 0.5 * (z1 + p.length)]])
     vel = [(0.0, 0.0, -0.5), (0.0, 0.0, -0.5), (0.5, 0.0, 0.0)]
+    x = np.stack(_throw(tmp_path, p, r, start, vel))
+    assert x.shape[1] == 3
+    radius = 0.5 * d
+    assert prism.contains(x, tol=0.8 * radius).all()
+    assert (~prism.contains(x, tol=1.02 * radius)).any(axis=0).all()
+    # the beads thrown upstream bounced off the back faces, not off anything past them
+    assert (x[:, :2, 2] > z1).all()
+
+
+def _throw(tmp_path, p, r, start, vel) -> list[np.ndarray]:
+    """LIGGGHTS with the chute's STL walls and beads started at ``start`` with ``vel``: the
+    dump's positions, a frame each."""
+    prism, d = p.prism(), p.d_p
     lo, hi = prism.bounds()
     text = LIGGGHTS_INPUT.format(
         lo=lo - 5 * d, hi=hi + 5 * d, skin=0.5 * d, g_mag=G, g=np.array(p.gravity()) / G,
@@ -99,13 +101,7 @@ def test_particles_thrown_at_the_wedges_blunt_ends_stay_in_the_fluid_mesh(built,
     proc = subprocess.run(["liggghts", "-in", "in.drop", "-log", "log.liggghts"], cwd=tmp_path,
                           capture_output=True, text=True, timeout=120)
     assert proc.returncode == 0, proc.stdout[-2000:]
-    x = np.stack(_read_dump(tmp_path / "dump.drop"))
-    assert x.shape[1] == 3
-    radius = 0.5 * d
-    assert prism.contains(x, tol=0.8 * radius).all()
-    assert (~prism.contains(x, tol=1.02 * radius)).any(axis=0).all()
-    # the beads thrown upstream bounced off the back faces, not off anything past them
-    assert (x[:, :2, 2] > z1).all()
+    return _read_dump(tmp_path / "dump.drop")
 
 
 def _read_dump(path) -> list[np.ndarray]:
