@@ -27,7 +27,6 @@ QUICK = (
 SLOW = (
     "cfddem/test_shallow.py",
     "cfddem/test_shallow_map.py",
-    "cfddem/test_shallow_wedges.py::test_lake_at_rest_behind_the_wedges",
     "cfddem/test_shallow_wedges.py::test_mass_balance_through_the_step",
     "cfddem/test_shallow_wedges.py::test_widening_momentum_and_energy",
     "cfddem/test_animate.py::test_chute_hook",

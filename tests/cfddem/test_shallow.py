@@ -6,6 +6,7 @@ break, mass conservation, the lake at rest in a contracting (tilted) chute, the 
 Pouliquen's law, arrest under Coulomb friction, the regimes of cfddem.theory.
 """
 
+import dataclasses
 import math
 import time
 
@@ -125,14 +126,23 @@ LAKES = [(0.0, "none"), (19.0, "none"), (19.0, "coulomb"), (25.0, "pouliquen"),
          (0.0, "pouliquen")]
 
 
-@pytest.mark.parametrize("phi,law", LAKES)
-def test_lake_at_rest_in_a_contracting_chute(phi, law):
-    """u = 0 with a level surface (h = eta + z tan(phi)) through b0 -> 0.417 b0 stays at rest
-    to round-off, frictionless or not."""
-    ch = Channel(0.32, 0.06, 0.417, 0.116, 0.204, phi)
+# the contraction ending at the outlet (300 cells), and the wedges' exit with the width back to b0
+# past their blunt ends (301 cells: the step on a face, not a cell centre)
+LAKE_CHANNELS = {"outlet": (Channel(0.32, 0.06, 0.417, 0.116, 0.204, 0.0), 300),
+                 "wedges": (Channel(0.32, 0.06, 0.417, 0.07, 0.204, 0.0, "wedges"), 301)}
+
+
+@pytest.mark.parametrize("exit_,phi,law", [("outlet", *r) for r in LAKES]
+                         + [("wedges", 0.0, "none"), ("wedges", 19.0, "none"),
+                            ("wedges", 19.0, "coulomb")])
+def test_lake_at_rest_in_a_contracting_chute(exit_, phi, law):
+    """u = 0 with a level surface (h = eta + z tan(phi)) through b0 -> 0.417 b0 (and, with the
+    wedges, back to b0) stays at rest to round-off, frictionless or not."""
+    base, cells = LAKE_CHANNELS[exit_]
+    ch = dataclasses.replace(base, phi=phi)
     fr = {"none": Friction(), "coulomb": Friction("coulomb", mu=0.1),
           "pouliquen": Friction("pouliquen")}[law]
-    m = Model(ch, 300, fr, "wall", "wall", h_scale=0.01)
+    m = Model(ch, cells, fr, "wall", "wall", h_scale=0.01)
     h0 = 0.01 + m.z * math.tan(math.radians(phi))
     m.set_state(h0)
     for _ in range(2000):

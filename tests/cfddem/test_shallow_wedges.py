@@ -4,7 +4,6 @@ step (mass, a lake at rest, the widening's momentum balance and its energy loss)
 
 import dataclasses
 import json
-import math
 import re
 
 import numpy as np
@@ -175,18 +174,7 @@ def test_step_sits_on_the_nearest_face():
     assert m.bf[k] == pytest.approx(0.7, abs=0.5 * m.dz * 0.3 / 10.0)   # the wall's slope
 
 
-@pytest.mark.parametrize("phi,law", [(0.0, "none"), (19.0, "none"), (19.0, "coulomb")])
-def test_lake_at_rest_behind_the_wedges(phi, law):
-    """A level surface through the contraction and the step stays at rest to round-off."""
-    ch = Channel(0.32, 0.06, 0.417, 0.07, 0.204, phi, "wedges")
-    fr = Friction("coulomb", mu=0.1) if law == "coulomb" else Friction()
-    m = Model(ch, 301, fr, "wall", "wall", h_scale=0.01)
-    h0 = 0.01 + m.z * math.tan(math.radians(phi))
-    m.set_state(h0)
-    for _ in range(2000):
-        m.step(2e-4)
-    assert np.max(np.abs(m.u)) < 1e-12
-    np.testing.assert_allclose(m.h, h0, rtol=1e-12)
+# the lake at rest behind the wedges: tests/cfddem/test_shallow.py, with the other lakes
 
 
 def test_mass_conserved_through_the_step_in_a_closed_chute():
