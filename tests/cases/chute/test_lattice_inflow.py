@@ -155,3 +155,26 @@ def test_a_continued_run_is_bit_identical(tmp_path):
     assert after
     for n in after:
         assert dumps["continued"].get(n) == dumps["whole"][n], f"{n} differs after the restart"
+
+
+def test_the_lattice_inflow_beside_particle_walls(tmp_path):
+    """Table 1's combination: the contraction walls as fixed particles (type 2, read with the
+    box) and the lattice inflow, which lays no bead before the first layer. LIGGGHTS checks at
+    every mesh wall it reads that the atom types start at 1; without the beads' particle
+    template (inflow.lattice) the run stopped at the outlet's STL. On 2 ranks: the run ends,
+    and layers of beads are laid beside the wall particles."""
+    case = copy_case("chuteDry", tmp_path)
+    preset = (PRESET % {"t": 0.01, "alpha": 0.49, "dump": 100}).replace(
+        "exit_ratio 0.99", "exit_ratio 0.5").replace(
+        "contraction_length 0.01", "contraction_length 0.02").replace(
+        "latticeInflow 1;", "latticeInflow 1; wallParticles 1; floorParticles 0;")
+    (case / "presets/test").write_text(preset)
+    proc = run(["./Allrun", "test", "parallel"], cwd=case, timeout=300, check=False)
+    log = (case / "log.liggghts").read_text(errors="replace")
+    assert proc.returncode == 0, (proc.stdout + proc.stderr)[-2000:]
+    assert "Atom types must start from 1" not in log
+    assert re.search(r"^inflow: layer \d+: \d+ beads on", log, re.M)
+    walls = re.search(r"^\s*(\d+) atoms in group wallp", log, re.M)
+    assert walls and int(walls.group(1)) > 0
+    last = list(iter_dump(str(case / "dem/out/dump.*.liggghts"), dt=DT))[-1]
+    assert np.count_nonzero(last["type"] == 1) > 0
