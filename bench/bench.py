@@ -97,10 +97,13 @@ def settle_ref():
     return _ODE["ref"]
 
 
-def settling_run(work: Path, tag: str, dt, spc, n, model, drag, ranks) -> dict:
+def settling_run(work: Path, tag: str, dt, spc, n, model, drag, ranks, bandwidth=None) -> dict:
+    """One settling-sphere run; bandwidth [d_p]: the diffusion smoothing's (None: none)."""
     s = SETTLE
     case = copy_case("verification/settlingSphere", work / tag)
     cp = "constant/couplingProperties"
+    if bandwidth is not None:
+        set_entry(case / cp, "smoothing", f"{{ model diffusion; bandwidth {bandwidth}; }}")
     set_entry(case / cp, "dem/timeStep", dt)
     set_entry(case / cp, "dem/stepsPerCoupling", spc)
     set_entry(case / cp, "dem/variables/printEvery", max(1, round(5e-4 / dt)))
@@ -117,7 +120,8 @@ def settling_run(work: Path, tag: str, dt, spc, n, model, drag, ranks) -> dict:
     ts = timing_summary(case)
     return dict(case="settling", knob=None, dt=dt, spc=spc, cells_per_d=s["d"] * n / s["W"],
                 model=model, drag=drag, ranks=ranks, error=hist, terminal_error=term,
-                loop=ts["loop"], wall=res["wall"], rss=res["rss"])
+                loop=ts["loop"], wall=res["wall"], rss=res["rss"], bandwidth=bandwidth,
+                smoothing_s=ts.get("smoothing", 0.0))
 
 
 def attempt(fn, work, tag, **p) -> dict:
@@ -410,6 +414,29 @@ def model_levels(work: Path, quick: bool) -> list[dict]:
         return list(csv.DictReader(f))
 
 
+# cells across the 1 cm column (cells per diameter n/10) and the void-fraction model there:
+# centre below one cell per diameter, bigParticle (the cells within d/2 share it) from one
+SMOOTHING_MESHES = [(5, "centre"), (10, "bigParticle"), (20, "bigParticle")]
+SMOOTHING_BANDWIDTH = 3.0
+
+
+def smoothing_sweep(work: Path, quick: bool) -> list[dict]:
+    """The settling sphere's error against cells per diameter, with the kernels alone and with
+    the diffusion smoothing (bandwidth 3 d_p), each pair alternated in this invocation so that
+    the cost ratio is taken between neighbouring runs."""
+    meshes = SMOOTHING_MESHES[:1] if quick else SMOOTHING_MESHES
+    rows = []
+    for n, model in meshes:
+        for bw in (None, SMOOTHING_BANDWIDTH):
+            tag = f"smoothing-{n}-{'off' if bw is None else bw}"
+            p = dict(SETTLE_BASE, n=n, model=model, bandwidth=bw)
+            r = attempt(settling_run, work, tag, **p)
+            r.update(case="settling", knob="smoothing", cells_per_d=SETTLE["d"] * n / SETTLE["W"],
+                     bandwidth=bw)
+            rows.append(r)
+    return rows
+
+
 # ----------------------------------------------------------------------------
 # the bed: a packed lattice of beads at rest in a closed box of water (coupled),
 # built from cases/smokeBox; the timing, scaling, memory and standalone cases
@@ -681,6 +708,8 @@ def main(argv=None) -> int:
     R["chute_walls"] = safe_run("chuteDry walls", chute_walls, work, q)
     stamp("speed against error: the chute's model levels")
     R["model_levels"] = safe_run("chute model levels", model_levels, work, q)
+    stamp("speed against error: smoothing against cells per diameter")
+    R["smoothing"] = smoothing_sweep(work, q)
     # the recommended interval: the longest of the sweep within its tolerance
     ok = [r["spc"] for r in R["fluidbed"] if r["knob"] in ("baseline", "coupling interval")
           and r["dt"] == FB_BASE["dt"] and r["error"] <= report.TOL["fluidbed"]]
@@ -742,7 +771,7 @@ def main(argv=None) -> int:
 
 # stages whose rows compare only with each other or with committed runs, not with the other
 # stages' timings: one of them may be re-run alone without breaking "ratios within one invocation"
-UPDATABLE = {"model_levels": model_levels}
+UPDATABLE = {"model_levels": model_levels, "smoothing": smoothing_sweep}
 
 
 def update(stage: str, out: Path, work: Path, keep: bool) -> int:

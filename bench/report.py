@@ -202,6 +202,37 @@ def write(R: dict, out: Path) -> None:
                          cell(r["L1_rel_depth"]), cell(r["L1_rel_u"]), cell(r["L1_rel_Fr"]),
                          cell(r["cost_s"]), r["cost_note"]] for r in ml]) + "\n")
 
+    sm = R.get("smoothing")
+    if sm:
+        L.append("**Particles as large as the cells** (issue: results that do not get worse when "
+                 "the mesh is refined): the settling sphere (as above, formulation B, the drag "
+                 "divided by the sampled ε) on finer meshes, the kernels alone against the "
+                 "diffusion smoothing (`smoothing { model diffusion; bandwidth "
+                 f"{g(next((r['bandwidth'] for r in sm if r.get('bandwidth')), 3))}; }}`, b in "
+                 "particle diameters); the pairs ran one after the other, cost = loop time with "
+                 "smoothing / without on the same mesh. The smoothing's cost is per cell and coupling "
+                 "step, not per particle (a few PCG solves per field component): on this "
+                 "one-particle column it is nearly the whole loop, in a bed of thousands of "
+                 "particles a fraction (coupling/README.md, Smoothing).\n")
+        trows = []
+        for r in sm:
+            on = r.get("bandwidth") is not None
+            off = next((o for o in sm if o["cells_per_d"] == r["cells_per_d"]
+                        and o.get("bandwidth") is None), None)
+            if r.get("failed"):
+                trows.append([g(r["cells_per_d"]), r["model"], "b = " + g(r["bandwidth"]) if on
+                              else "none", "**failed**", relative(r["failed"]), "–", "–", "–"])
+                continue
+            cost = (f"{r['loop'] / off['loop']:.2f}" if on and off and not off.get("failed")
+                    else "1")
+            share = pct(r["smoothing_s"] / r["loop"]) if on and r["loop"] > 0 else "–"
+            trows.append([g(r["cells_per_d"]), r["model"],
+                          f"b = {g(r['bandwidth'])}" if on else "none",
+                          pct(r["terminal_error"]), pct(r["error"]), g(r["loop"]), share, cost])
+        L.append(table(["cells per d", "void fraction", "smoothing", "terminal error",
+                        "history error", "loop [s]", "smoothing share", "cost / none"],
+                       trows) + "\n")
+
     # ------------------------------------------------------------------ stages
     st = R["stages"]
     ref = next(r for r in st if r["spc"] == R["stages_ref_spc"])
