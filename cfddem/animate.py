@@ -10,7 +10,7 @@ of ``constant/couplingProperties``, or ``--dt``) stamped on each frame, axes in 
 * **Walls**: for a chute case (``dem/mesh/geometry.json`` with width, length and the
   contraction) the channel's outline in the top view (side walls and contraction solid, inlet
   and outlet dashed); for a constriction (bridging) the conduit's section from
-  :mod:`meshes.constriction`, inlet, outlet and the opening (the throat's top) dashed; in
+  :mod:`cfddem.meshes.constriction`, inlet, outlet and the opening (the throat's top) dashed; in
   other views, and for a case without geometry, the extent of the geometry or the dump's box.
 * **Views**: ``top`` (the plane of the geometry's floor plan: z-x for the chute, x-y for the
   conduit; without geometry the box's two largest extents), ``side`` (the chute's z-y, the
@@ -90,8 +90,8 @@ def chute_walls(par: dict) -> Walls:
 
 
 def constriction_walls(par: dict) -> Walls:
-    """The conduit's section from :class:`meshes.constriction.Constriction` (its own prism)."""
-    from meshes.constriction import Constriction
+    """The conduit's section from :class:`cfddem.meshes.constriction.Constriction` (its own prism)."""
+    from cfddem.meshes.constriction import Constriction
 
     prism = Constriction(**par).prism()
     u, v, w = prism.axes

@@ -2,7 +2,7 @@
 
 A preset is an OpenFOAM dictionary in the case's ``presets/`` folder::
 
-    mesh                         // meshes/make chute key=value ... (meshes/README.md)
+    mesh                         // cfddem meshes chute key=value ... (cfddem/meshes/README.md)
     {
         length 0.16; width 0.03; exit_ratio 0.417; gate_height 0.011; d_p 1e-3; ...
     }
@@ -14,7 +14,7 @@ A preset is an OpenFOAM dictionary in the case's ``presets/`` folder::
 1. sets every entry of every file block in the case's generated layer (``<file>.preset``,
    which the tracked dictionary includes; ``cfddem.caselayer``), after removing the layer
    of an earlier preset: the tracked files stay as committed;
-2. meshes the chute: ``meshes/make chute <mesh entries> --case DIR``;
+2. meshes the chute: ``cfddem meshes chute <mesh entries> --case DIR``;
 3. writes what the geometry fixes to the same layer, so that no value is typed twice:
    ``constant/g`` (the gravity rotated by the inclination, from ``geometry.json``), the DEM
    variables ``dp b0 hGate chuteLength`` and, where ``0/p`` has an outlet of type
@@ -47,7 +47,7 @@ from cfddem.caselayer import (
     set_entry,
     to_text,
 )
-from meshes.chute import Chute
+from cfddem.meshes.chute import Chute
 
 PROJECT = Path(__file__).resolve().parents[1]
 COUPLING = "constant/couplingProperties"
@@ -69,7 +69,7 @@ def mesh_args(mesh: Mapping[str, Any]) -> list[str]:
 
 
 def wall_particle_args(case: Path, mesh: Mapping[str, Any]) -> list[str]:
-    """meshes/make options for the contraction walls built of fixed particles of d_w = d_p/2
+    """cfddem meshes options for the contraction walls built of fixed particles of d_w = d_p/2
     (Table 1), when the case's DEM variable ``wallParticles`` is 1."""
     var = read(case / COUPLING).get("dem", {}).get("variables", {})
     flag = var.get("wallParticles", 0)
@@ -101,10 +101,10 @@ def permeable_walls(case: Path, walls: Sequence[str]) -> bool:
     return flag == 1
 
 
-#: b_c/b_0 of the fluid mesh with permeable walls: the box (meshes/make needs b_c < b_0)
+#: b_c/b_0 of the fluid mesh with permeable walls: the box (cfddem meshes needs b_c < b_0)
 BOX_EXIT_RATIO = 0.999
 
-#: characters of meshes/make's output a failure shows (the whole of it is in log.meshes)
+#: characters of cfddem meshes' output a failure shows (the whole of it is in log.meshes)
 OUTPUT_TAIL = 2000
 
 
@@ -118,13 +118,15 @@ def fluid_box(mesh: Mapping[str, Any]) -> dict[str, Any]:
     return box
 
 
-def _meshes(cmd: list[str], log: Path) -> None:
-    print("  " + " ".join(cmd[1:]))
-    proc = subprocess.run(cmd, capture_output=True, text=True)
+def _meshes(args: list[str], log: Path) -> None:
+    """``cfddem meshes <args>``, by this interpreter (the package's own command)."""
+    print("  " + " ".join(args))
+    proc = subprocess.run([sys.executable, "-m", "cfddem.meshes", *args], capture_output=True,
+                          text=True)
     with log.open("a") as f:
         f.write(proc.stdout + proc.stderr)
     if proc.returncode != 0:
-        raise RuntimeError(f"meshes/make failed (exit {proc.returncode}), see {log}:\n"
+        raise RuntimeError(f"cfddem meshes failed (exit {proc.returncode}), see {log}:\n"
                            f"{(proc.stdout + proc.stderr)[-OUTPUT_TAIL:]}")
 
 
@@ -132,7 +134,7 @@ def make_mesh(case: Path, mesh: Mapping[str, Any]) -> dict:
     walls = wall_particle_args(case, mesh)
     log = case / "log.meshes"
     log.write_text("")
-    make = [str(PROJECT / "meshes/make"), "chute"]
+    make = ["chute"]
     if permeable_walls(case, walls):
         # the fluid: the box (its STLs aside); the DEM's walls, wall particles and geometry:
         # the contraction, meshed in a scratch case whose fluid mesh is dropped

@@ -105,7 +105,7 @@ REGIMES = ("supercritical", "jump-contraction", "jump-upstream", "jump-downstrea
 INLETS = ("gate", "wall", "transmissive")
 OUTLETS = ("free", "wall", "transmissive", "depth")
 LIMITERS = ("minmod", "mc", "none")
-EXITS = ("outlet", "straight", "wedges")    # what follows the contraction (meshes.chute.EXITS)
+EXITS = ("outlet", "straight", "wedges")    # what follows the contraction (cfddem.meshes.chute.EXITS)
 GEOMETRY = Path("dem/mesh/geometry.json")   # a chute case's geometry, written with its mesh
 H_GATE = 0.011       # the chute paper's gate opening [m], the inflow depth without a geometry
 ROUND_OFF = 1e-12    # relative: a position within this of the contraction's end is at it
@@ -124,7 +124,7 @@ STENCIL = 5          # cells one step reaches (two either side): Jacobian column
 class Channel:
     """The chute's plan: width ``b0`` up to ``contraction_start``, linear to ``ratio b0`` over
     ``contraction_length``, then ``exit`` to ``length`` (SI; ``phi`` in degrees), as
-    :class:`meshes.chute.Chute`: ``outlet`` (the contraction ends at the outlet), ``straight``
+    :class:`cfddem.meshes.chute.Chute`: ``outlet`` (the contraction ends at the outlet), ``straight``
     (width ``ratio b0`` to the outlet) or ``wedges`` (the converging walls are wedges whose
     blunt back faces end the contraction: the width jumps back to ``b0`` there). None: ``outlet``
     when the contraction ends at ``length``, else ``straight``. How the model takes the wedges'
@@ -183,7 +183,7 @@ class Channel:
         return self.b0 if self.exit == "wedges" else self.bc
 
     def width(self, z: np.ndarray | float) -> np.ndarray:
-        """b(z) [m] (the same law as :meth:`meshes.chute.Chute.half_width` times two); at the
+        """b(z) [m] (the same law as :meth:`cfddem.meshes.chute.Chute.half_width` times two); at the
         wedges' back faces (to round-off) the throat's ``bc``."""
         z = np.asarray(z, float)
         s = np.clip((z - self.z_start) / self.contraction_length, 0.0, 1.0)
@@ -206,7 +206,7 @@ class Channel:
 
     @classmethod
     def from_chute(cls, chute: Any) -> Channel:
-        """From a :class:`meshes.chute.Chute` (its b_0, b_c/b_0, contraction, inclination and
+        """From a :class:`cfddem.meshes.chute.Chute` (its b_0, b_c/b_0, contraction, inclination and
         exit)."""
         return cls(float(chute.length), float(chute.width), float(chute.exit_ratio),
                    float(chute.z_contraction_start), float(chute.contraction_length),
@@ -214,8 +214,8 @@ class Channel:
 
     @classmethod
     def preset(cls, name: str) -> Channel:
-        """One of :data:`meshes.chute.PRESETS` (``chute-wet`` = the paper's Fig. 4 box)."""
-        from meshes.chute import PRESETS, Chute
+        """One of :data:`cfddem.meshes.chute.PRESETS` (``chute-wet`` = the paper's Fig. 4 box)."""
+        from cfddem.meshes.chute import PRESETS, Chute
         if name not in PRESETS:
             raise ValueError(f"unknown chute preset {name!r} (have: {', '.join(PRESETS)})")
         return cls.from_chute(Chute(**PRESETS[name]))  # type: ignore[arg-type]
@@ -223,14 +223,14 @@ class Channel:
     @classmethod
     def from_geometry(cls, path: str | Path) -> Channel:
         """From the geometry a chute case's mesh was made of: ``dem/mesh/geometry.json``
-        (:func:`meshes.build.make`), or a case folder holding it."""
+        (:func:`cfddem.meshes.build.make`), or a case folder holding it."""
         return cls.from_chute(read_chute(path)[0])
 
 
 def read_chute(path: str | Path) -> tuple[Any, Path]:
-    """The :class:`meshes.chute.Chute` of a ``geometry.json`` (or of a case folder's
+    """The :class:`cfddem.meshes.chute.Chute` of a ``geometry.json`` (or of a case folder's
     ``dem/mesh/geometry.json``) and the file read; errors name the file and the key."""
-    from meshes.chute import Chute
+    from cfddem.meshes.chute import Chute
     p = Path(path)
     if p.is_dir():
         p = p / GEOMETRY
@@ -242,7 +242,7 @@ def read_chute(path: str | Path) -> tuple[Any, Path]:
     except json.JSONDecodeError as exc:
         raise ValueError(f"{p}: not JSON ({exc})") from None
     if not isinstance(geo, dict) or not isinstance(geo.get("parameters"), dict):
-        raise ValueError(f"{p}: parameters: missing (not a geometry file of meshes.build)")
+        raise ValueError(f"{p}: parameters: missing (not a geometry file of cfddem.meshes.build)")
     if geo.get("family", "Chute") != "Chute":
         raise ValueError(f"{p}: family: {geo['family']!r} is not a chute")
     par = geo["parameters"]
@@ -1129,7 +1129,7 @@ def build_parser() -> argparse.ArgumentParser:
                                 formatter_class=argparse.RawDescriptionHelpFormatter)
     g = p.add_argument_group("chute (default: the chute-wet preset, the paper's Fig. 4 box)")
     g.add_argument("--preset", default="chute-wet",
-                   help="meshes.chute preset for the defaults (default: %(default)s)")
+                   help="cfddem.meshes.chute preset for the defaults (default: %(default)s)")
     g.add_argument("--geometry", metavar="PATH",
                    help=f"a chute case's {GEOMETRY} (or the case folder): its chute instead of "
                         "the preset's, exit and gate included")
@@ -1183,7 +1183,7 @@ def build_parser() -> argparse.ArgumentParser:
 def main(argv: Sequence[str] | None = None) -> int:
     a = build_parser().parse_args(argv)
     try:
-        from meshes.chute import PRESETS
+        from cfddem.meshes.chute import PRESETS
         h_gate = H_GATE
         if a.geometry is not None:
             chute = read_chute(a.geometry)[0]

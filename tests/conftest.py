@@ -16,8 +16,7 @@ TESTS = Path(__file__).resolve().parent
 
 #: a folder (ending in /), a module, or one test (module::name, parameters included or not)
 QUICK = (
-    "meshes/",
-    "cfddem/",
+    "cfddem/",      # the package, its geometries (cfddem/meshes/) among it
     "coupling/forceModels/test_force_tables.py",
     "coupling/test_bad_input.py",
     "cases/test_smokeBox.py::test_smoke_coupled_chain[1-None]",

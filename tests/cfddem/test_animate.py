@@ -123,7 +123,7 @@ def test_chute_outline_with_wedges():
 
 
 def test_constriction_walls():
-    pytest.importorskip("meshes.constriction")
+    pytest.importorskip("cfddem.meshes.constriction")
     w = animate.constriction_walls(dict(dimension=2, d_p=4e-3, width=0.06, opening=0.016,
                                         upstream_length=0.06, downstream_length=0.02,
                                         taper_angle=45.0))
@@ -194,8 +194,7 @@ def test_chute_hook(tmp_path, preset, films):
     root = Path(__file__).resolve().parents[2]
     case = _case(tmp_path / "chuteDry", 45)
     (case / "dem/inflow.json").write_text(json.dumps({"preset": preset}))
-    env = dict(os.environ, PYTHONPATH=str(root),
-               PATH=f"{Path(sys.executable).parent}{os.pathsep}{os.environ['PATH']}")
+    env = dict(os.environ, PATH=f"{Path(sys.executable).parent}{os.pathsep}{os.environ['PATH']}")
     r = subprocess.run(["bash", "-c", f'. "{root}/cases/chuteShared/chuteFunctions" && '
                         f'cd "{case}" && chuteAnimate'], capture_output=True, text=True,
                        env=env, timeout=120)

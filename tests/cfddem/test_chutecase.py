@@ -1,5 +1,5 @@
 """cfddem.chutecase: the geometry-derived DEM variables and the wall-particle options it
-hands to meshes/make."""
+hands to cfddem meshes."""
 from __future__ import annotations
 
 import shutil
@@ -68,7 +68,7 @@ def test_permeable_walls_mesh_the_fluid_as_the_box(tmp_path):
     exit ratio), while the DEM's geometry and wall particles are the contraction's."""
     import json
 
-    from meshes.foam import measure
+    from cfddem.meshes.foam import measure
     c = tmp_path / "chuteSlurry"
     for d in ("constant", "system"):
         shutil.copytree(CASES / "chuteSlurry" / d, c / d)
@@ -96,7 +96,7 @@ def test_permeable_walls_with_wedges_mesh_the_box_and_wall_the_blunt_ends(tmp_pa
 
     import numpy as np
 
-    from meshes.foam import measure
+    from cfddem.meshes.foam import measure
     c = tmp_path / "chuteSlurry"
     for d in ("constant", "system"):
         shutil.copytree(CASES / "chuteSlurry" / d, c / d)

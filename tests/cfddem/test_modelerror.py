@@ -14,10 +14,10 @@ import numpy as np
 import pytest
 
 from cfddem import theory
+from cfddem.meshes.chute import PRESETS, Chute
 from cfddem.modelerror import main
 from cfddem.shallow import main as shallow
 from cfddem.tables import read_table, write_table
-from meshes.chute import PRESETS, Chute
 
 
 @pytest.fixture(scope="module")

@@ -5,7 +5,6 @@ typed list: a new command shows up without editing __main__.py."""
 from __future__ import annotations
 
 import ast
-import os
 import re
 import subprocess
 import sys
@@ -17,7 +16,7 @@ MAIN_GUARD = re.compile(r"""(?m)^if __name__ == ["']__main__["']:""")
 
 def listing() -> str:
     p = subprocess.run([sys.executable, "-m", "cfddem"], capture_output=True, text=True,
-                       cwd=ROOT, env=dict(os.environ, PYTHONPATH=str(ROOT)), timeout=60)
+                       cwd=ROOT, timeout=60)
     assert p.returncode == 0, p.stderr
     return p.stdout
 
@@ -26,19 +25,25 @@ def test_every_command_module_is_listed_with_its_docstring():
     out = listing()
     lines = out.splitlines()
     commands, library = [], []
-    for path in sorted((ROOT / "cfddem").glob("*.py")):
-        if path.name.startswith("_"):
+    # modules by name, and subpackages by their __main__.py (a command) or __init__.py
+    sources = {path.stem: path for path in (ROOT / "cfddem").glob("*.py")}
+    for init in (ROOT / "cfddem").glob("*/__init__.py"):
+        main = init.with_name("__main__.py")
+        sources[init.parent.name] = main if main.exists() else init
+    for name, path in sorted(sources.items()):
+        if name.startswith("_"):
             continue
         text = path.read_text()
-        (commands if MAIN_GUARD.search(text) else library).append(path.stem)
+        (commands if MAIN_GUARD.search(text) else library).append(name)
         if MAIN_GUARD.search(text):
             doc = ast.get_docstring(ast.parse(text))
-            assert doc, f"cfddem/{path.name}: a command without a docstring"
+            assert doc, f"{path}: a command without a docstring"
             first = doc.strip().splitlines()[0].strip()
-            assert any(re.match(rf"\s+{path.stem}\s+{re.escape(first)}$", ln) for ln in lines), \
-                f"{path.stem}: not listed with '{first}'\n{out}"
-    # commands a typed list is likely to miss, and this one
-    assert {"digitized", "steadywatch", "particlevtk", "profiles", "bridging"} <= set(commands)
+            assert any(re.match(rf"\s+{name}\s+{re.escape(first)}$", ln) for ln in lines), \
+                f"{name}: not listed with '{first}'\n{out}"
+    # commands a typed list is likely to miss (meshes: a subpackage), and this one
+    assert {"digitized", "steadywatch", "particlevtk", "profiles", "bridging",
+            "meshes"} <= set(commands)
     listed = [ln.split()[0] for ln in lines if ln.startswith("  ")]
     assert listed == commands, "only commands, each once, in name order"
     lib_line = next(ln for ln in lines if ln.startswith("library modules"))

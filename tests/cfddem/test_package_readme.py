@@ -1,5 +1,6 @@
-"""cfddem/README.md's module table against the package: one row per module, and the rows
-marked **command** exactly the modules ``cfddem`` lists as commands (its generated list)."""
+"""cfddem/README.md's module table against the package: one row per module or subpackage
+(``name.py``, ``name/``), and the rows marked **command** exactly the modules ``cfddem`` lists as
+commands (its generated list)."""
 
 import re
 
@@ -9,12 +10,12 @@ README = PACKAGE / "README.md"
 
 
 def table_rows() -> dict[str, str]:
-    """module name -> its description, from the rows '| `name.py` | ... |'."""
+    """module name -> its description, from the rows '| `name.py` | ... |' and '| `name/` | ... |'."""
     rows = {}
     for line in README.read_text(encoding="utf-8").splitlines():
-        m = re.match(r"\|\s*`(\w+)\.py`\s*\|(.*)\|\s*$", line)
+        m = re.match(r"\|\s*`(\w+)(?:\.py|/)`\s*\|(.*)\|\s*$", line)
         if m:
-            assert m.group(1) not in rows, f"{README}: {m.group(1)}.py has two rows"
+            assert m.group(1) not in rows, f"{README}: {m.group(1)} has two rows"
             rows[m.group(1)] = m.group(2)
     return rows
 

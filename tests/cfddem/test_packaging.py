@@ -12,7 +12,7 @@ from pathlib import Path
 
 import pytest
 
-from cfddem.__main__ import commands
+from cfddem.__main__ import commands, target
 
 ROOT = Path(__file__).resolve().parents[2]
 PYPROJECT = tomllib.loads((ROOT / "pyproject.toml").read_text())
@@ -38,7 +38,8 @@ def test_script_table_is_the_generated_command_list():
     assert sorted(table) == [f"cfddem-{n}" for n in generated], \
         "pyproject.toml [project.scripts] differs from the command modules (python -m cfddem)"
     for name in generated:
-        assert table[f"cfddem-{name}"] == f"cfddem.{name}:main"
+        assert table[f"cfddem-{name}"] == f"{target(name)}:main"
+    assert table["cfddem-meshes"] == "cfddem.meshes.__main__:main", "the subpackage's command"
 
 
 def test_dependencies_are_the_pinned_requirements():

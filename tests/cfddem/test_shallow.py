@@ -64,7 +64,7 @@ def smooth_passes(F0, ratio, n=200):
 # ------------------------------------------------------------------ geometry and laws
 @pytest.mark.parametrize("preset", ["chute-dry", "chute-wet", "chute-small"])
 def test_channel_from_chute(preset):
-    from meshes.chute import PRESETS, Chute
+    from cfddem.meshes.chute import PRESETS, Chute
     chute = Chute(**PRESETS[preset])
     ch = Channel.preset(preset)
     z = np.linspace(0, chute.length, 1001)

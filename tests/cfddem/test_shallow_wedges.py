@@ -1,5 +1,5 @@
 """The shallow model's exits (cfddem.shallow.Channel ``exit``), the wedges' sudden widening above
-all: the plan against meshes.chute, the geometry a chute case writes, and the flow through the
+all: the plan against cfddem.meshes.chute, the geometry a chute case writes, and the flow through the
 step (mass, a lake at rest, the widening's momentum balance and its energy loss)."""
 
 import dataclasses
@@ -10,6 +10,8 @@ import numpy as np
 import pytest
 
 from cfddem.chutecase import PROJECT, read_preset
+from cfddem.meshes.chute import EXITS as MESH_EXITS
+from cfddem.meshes.chute import PRESETS, Chute
 from cfddem.shallow import (
     EXITS,
     Channel,
@@ -19,8 +21,6 @@ from cfddem.shallow import (
     main,
     read_chute,
 )
-from meshes.chute import EXITS as MESH_EXITS
-from meshes.chute import PRESETS, Chute
 
 PAPER = PROJECT / "cases/chuteSlurry/presets/paper"
 
@@ -33,7 +33,7 @@ EXIT_CHUTES = {
 
 
 def write_geometry(case, chute):
-    """dem/mesh/geometry.json as meshes.build.make writes it (family and parameters)."""
+    """dem/mesh/geometry.json as cfddem.meshes.build.make writes it (family and parameters)."""
     (case / "dem/mesh").mkdir(parents=True)
     (case / "dem/mesh/geometry.json").write_text(json.dumps(
         {"family": type(chute).__name__, "parameters": dataclasses.asdict(chute)}))
@@ -90,9 +90,9 @@ def test_geometry_of_the_slurry_paper_preset(tmp_path):
 
 
 def test_geometry_that_meshes_build_writes(tmp_path):
-    """The real writer: a small wedges chute meshed by meshes.build.make."""
-    from meshes import foam
-    from meshes.build import make
+    """The real writer: a small wedges chute meshed by cfddem.meshes.build.make."""
+    from cfddem.meshes import foam
+    from cfddem.meshes.build import make
     missing = foam.missing_tools()
     if missing:
         pytest.skip(f"OpenFOAM utilities not on PATH: {' '.join(missing)}")

@@ -2,7 +2,7 @@
 
 Every geometry is described by a frozen dataclass of physical parameters in SI units. Its
 ``__post_init__`` calls the helpers below, which raise :class:`ValueError` with the offending
-parameter's name, so a bad ``meshes/make`` call fails before gmsh is even started.
+parameter's name, so a bad ``cfddem meshes`` call fails before gmsh is even started.
 """
 from __future__ import annotations
 

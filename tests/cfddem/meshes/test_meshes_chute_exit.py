@@ -7,7 +7,7 @@ import math
 import numpy as np
 import pytest
 
-from meshes import params, wallparticles
+from cfddem.meshes import params, wallparticles
 
 # the Fig. 4 box with the contraction upstream of the outlet (0.07-0.274 m of 0.32 m)
 WEDGES = dict(exit="wedges", contraction_start=0.07)

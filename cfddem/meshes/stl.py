@@ -1,6 +1,6 @@
 """ASCII STL of the boundary patches, for LIGGGHTS ``fix mesh/surface``.
 
-The triangles come from the same :class:`~meshes.prism.Prism` faces as the fluid mesh, so the
+The triangles come from the same :class:`~cfddem.meshes.prism.Prism` faces as the fluid mesh, so the
 STL walls lie exactly on the mesh boundary. Each planar quadrilateral is split into a grid of
 sub-quadrilaterals with edges no longer than ``max_edge`` (LIGGGHTS bins triangles by their size;
 very long triangles make its neighbour lists slow), each cut into two triangles with outward

@@ -13,8 +13,8 @@ A :class:`Prism` holds
 
 ``(u, v, w)`` is mapped to ``(x, y, z)`` by a cyclic permutation (``axes``), so it stays
 right-handed and the outward orientation of every face is known. From this one object come the
-gmsh model (:mod:`meshes.gmsh_model`), the STL walls (:mod:`meshes.stl`), the wall particles
-(:mod:`meshes.wallparticles`) and the exact volume and patch areas that the tests check.
+gmsh model (:mod:`cfddem.meshes.gmsh_model`), the STL walls (:mod:`cfddem.meshes.stl`), the wall particles
+(:mod:`cfddem.meshes.wallparticles`) and the exact volume and patch areas that the tests check.
 """
 from __future__ import annotations
 

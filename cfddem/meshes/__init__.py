@@ -1,8 +1,8 @@
 """Parametric geometries of the project as code: one module per geometry family.
 
 Each family is a frozen dataclass of physical parameters (SI units) with a ``prism()`` method
-returning the one :class:`~meshes.prism.Prism` from which the OpenFOAM mesh, the LIGGGHTS STL
-walls and the wall-particle data file are all produced (:func:`meshes.build.make`).
+returning the one :class:`~cfddem.meshes.prism.Prism` from which the OpenFOAM mesh, the LIGGGHTS STL
+walls and the wall-particle data file are all produced (:func:`cfddem.meshes.build.make`).
 """
 from __future__ import annotations
 

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import pytest
 
-from meshes import foam
+from cfddem.meshes import foam
 
 
 @pytest.fixture(scope="session")
@@ -17,9 +17,9 @@ def openfoam() -> None:
 
 @pytest.fixture(scope="session")
 def built(openfoam, tmp_path_factory):
-    """built(name, **overrides) -> (params, meshes.build.Result, case dir), cached."""
-    from meshes import params
-    from meshes.build import make
+    """built(name, **overrides) -> (params, cfddem.meshes.build.Result, case dir), cached."""
+    from cfddem.meshes import params
+    from cfddem.meshes.build import make
 
     cache: dict = {}
 

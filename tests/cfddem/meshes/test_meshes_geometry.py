@@ -8,7 +8,7 @@ import re
 import numpy as np
 import pytest
 
-from meshes import stl
+from cfddem.meshes import stl
 
 TOL = 1e-6
 
@@ -83,7 +83,7 @@ def _build(built, gid, c):
 
 @pytest.mark.parametrize("gid, c", CASES)
 def test_checkmesh_and_patches(built, gid, c):
-    from meshes.foam import read_boundary
+    from cfddem.meshes.foam import read_boundary
 
     p, r, case, exact, types = _build(built, gid, c)
     assert r.check is not None and r.check.ok, r.check.output[-2000:]
@@ -98,7 +98,7 @@ def test_checkmesh_and_patches(built, gid, c):
 
 @pytest.mark.parametrize("gid, c", CASES)
 def test_mesh_and_stl_measures(built, gid, c):
-    from meshes.foam import measure
+    from cfddem.meshes.foam import measure
 
     p, r, case, exact, types = _build(built, gid, c)
     m = measure(case)

@@ -1,4 +1,4 @@
-"""Build the gmsh model of a :class:`~meshes.prism.Prism` and write it as ASCII MSH 2.2.
+"""Build the gmsh model of a :class:`~cfddem.meshes.prism.Prism` and write it as ASCII MSH 2.2.
 
 The section is built with gmsh's built-in kernel at w = 0: structured blocks are transfinite
 surfaces, free blocks are meshed with the frontal-Delaunay-for-quads algorithm; every surface is

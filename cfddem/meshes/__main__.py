@@ -1,8 +1,10 @@
-"""``meshes/make <name> [key=value ...] [--case DIR]``: mesh a geometry into a case.
+"""Mesh a geometry into a case: gmsh -> OpenFOAM mesh, LIGGGHTS STL walls and wall particles.
 
-<name> is a preset or a family (chute, constriction) with its defaults; key=value pairs
-override parameters (SI units, angles in degrees). ``--list`` prints the presets and families
-with their parameters; confined-sphere and confined-sphere-resolved have builders of their own.
+``cfddem meshes <name> [key=value ...] [--case DIR]`` (``python -m cfddem.meshes``, the script
+``cfddem-meshes``; cfddem/meshes/README.md). <name> is a preset or a family (chute,
+constriction) with its defaults; key=value pairs override parameters (SI units, angles in
+degrees). ``--list`` prints the presets and families with their parameters; confined-sphere and
+confined-sphere-resolved have builders of their own.
 """
 from __future__ import annotations
 
@@ -18,13 +20,13 @@ from .params import coerce
 
 #: geometries with their own builder (not prisms): preset name -> module with main(argv)
 STANDALONE: dict[str, str] = {
-    "confined-sphere": "meshes.confinedsphere",
-    "confined-sphere-resolved": "meshes.confinedsphere",
+    "confined-sphere": "cfddem.meshes.confinedsphere",
+    "confined-sphere-resolved": "cfddem.meshes.confinedsphere",
 }
 
 
 def parse(argv: list[str]) -> argparse.Namespace:
-    ap = argparse.ArgumentParser(prog="meshes/make", description=__doc__,
+    ap = argparse.ArgumentParser(prog="cfddem meshes", description=__doc__,
                                  formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("name", nargs="?", help="preset or family")
     ap.add_argument("overrides", nargs="*", metavar="key=value")
@@ -75,11 +77,11 @@ def main(argv: list[str] | None = None) -> int:
         family = FAMILIES[PRESETS[a.name][0]]
         p = params(a.name, **coerce(family, pairs))
     except ValueError as e:
-        print(f"meshes/make: {e}", file=sys.stderr)
+        print(f"cfddem meshes: {e}", file=sys.stderr)
         return 2
     missing = missing_tools()
     if missing:
-        print(f"meshes/make: OpenFOAM utilities not found: {' '.join(missing)} "
+        print(f"cfddem meshes: OpenFOAM utilities not found: {' '.join(missing)} "
               "(source etc/bashrc)", file=sys.stderr)
         return 3
     walls = tuple(w for w in a.wall_particles.split(",") if w)
@@ -88,10 +90,10 @@ def main(argv: list[str] | None = None) -> int:
                  check=not a.no_check, verbosity=5 if a.verbose else 0,
                  wall_type=a.wall_type, n_types=a.atom_types, box_pad=a.box_pad)
     except (FoamError, ValueError, RuntimeError) as e:
-        print(f"meshes/make: {e}", file=sys.stderr)
+        print(f"cfddem meshes: {e}", file=sys.stderr)
         return 1
     s = r.summary
-    print(f"meshes/make: {a.name} ({s['family']}), cell size {s['cell_size']:.4g} m "
+    print(f"cfddem meshes: {a.name} ({s['family']}), cell size {s['cell_size']:.4g} m "
           f"(~{s['particles_per_cell_at_0.55']:.0f} particles per cell at solid fraction 0.55)")
     print(f"  wrote {r.poly_mesh}: " + ", ".join(f"{n} {k}" for k, n in r.cells.items())
           + (", checkMesh OK" if r.check else ", not checked"))

@@ -20,7 +20,7 @@ import numpy as np
 
 from .prism import Patch
 
-PROJECT = Path(__file__).resolve().parent.parent
+PROJECT = Path(__file__).resolve().parents[2]
 TOOLS = ("gmshToFoam", "foamDictionary", "checkMesh")
 
 _HEADER = "FoamFile\n{{\n    version 2.0;\n    format ascii;\n    class dictionary;\n" \

@@ -54,7 +54,7 @@ def write_data(path: Path, centres: np.ndarray, d_w: float, density: float,
     if box is not None:
         lo, hi = np.minimum(lo, box[0]), np.maximum(hi, box[1])
     head = [
-        "LIGGGHTS data file: fixed wall particles (meshes/wallparticles.py)", "",
+        "LIGGGHTS data file: fixed wall particles (cfddem/meshes/wallparticles.py)", "",
         f"{len(centres)} atoms", f"{n_types} atom types", "",
         *(f"{lo[i]:.17g} {hi[i]:.17g} {a}lo {a}hi" for i, a in enumerate("xyz")), "",
         "Atoms", "",

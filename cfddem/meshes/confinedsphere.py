@@ -19,8 +19,8 @@ Two meshes of the same pipe (gmsh Python API, ASCII MSH 2.2, ``gmshToFoam``):
 Patches: ``inlet``, ``outlet`` (patch), ``pipeWall`` (``wall_type``: wall, or patch for a slip
 wall set in 0/U), and ``sphere`` (wall, resolved only).
 
-Command (``meshes/make confined-sphere [key=value ...] --case DIR``), or ``python -m
-meshes.confinedsphere``; it writes ``<case>/constant/polyMesh`` (checkMesh must say Mesh OK) and
+Command (``cfddem meshes confined-sphere [key=value ...] --case DIR``), or ``python -m
+cfddem.meshes.confinedsphere``; it writes ``<case>/constant/polyMesh`` (checkMesh must say Mesh OK) and
 ``<case>/constant/geometry.json`` (parameters and cell counts).
 """
 from __future__ import annotations
@@ -251,8 +251,8 @@ def params(name: str, **overrides: Any) -> ConfinedSphere:
 
 
 def main(argv: list[str] | None = None) -> int:
-    """``meshes/make confined-sphere[-resolved] [key=value ...] [--case DIR] [--no-check]``."""
-    ap = argparse.ArgumentParser(prog="meshes/make confined-sphere", description=__doc__,
+    """``cfddem meshes confined-sphere[-resolved] [key=value ...] [--case DIR] [--no-check]``."""
+    ap = argparse.ArgumentParser(prog="cfddem meshes confined-sphere", description=__doc__,
                                  formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("name", choices=sorted(PRESETS))
     ap.add_argument("overrides", nargs="*", metavar="key=value")
@@ -269,18 +269,18 @@ def main(argv: list[str] | None = None) -> int:
             kw["cells_per_d"] = int(kw["cells_per_d"])
         p = params(a.name, **kw)
     except ValueError as e:
-        print(f"meshes/make: {e}", file=sys.stderr)
+        print(f"cfddem meshes: {e}", file=sys.stderr)
         return 2
     missing = missing_tools()
     if missing:
-        print(f"meshes/make: OpenFOAM utilities not found: {' '.join(missing)}", file=sys.stderr)
+        print(f"cfddem meshes: OpenFOAM utilities not found: {' '.join(missing)}", file=sys.stderr)
         return 3
     try:
         s = make(p, a.case, check=not a.no_check, verbosity=5 if a.verbose else 0)
     except (FoamError, RuntimeError) as e:
-        print(f"meshes/make: {e}", file=sys.stderr)
+        print(f"cfddem meshes: {e}", file=sys.stderr)
         return 1
-    print(f"meshes/make: {a.name}, d {p.d:g} m, D {p.D:g} m, "
+    print(f"cfddem meshes: {a.name}, d {p.d:g} m, D {p.D:g} m, "
           + ", ".join(f"{n} {k}" for k, n in s["cells"].items())
           + (", checkMesh OK" if s["checkMesh_ok"] else ", not checked"))
     print(f"  wrote {Path(a.case).resolve() / 'constant' / 'polyMesh'}")

@@ -10,7 +10,7 @@ import numpy as np
 import pytest
 
 from cfddem.closures import G
-from meshes import params, wallparticles
+from cfddem.meshes import params, wallparticles
 
 LIGGGHTS_INPUT = """\
 atom_style granular

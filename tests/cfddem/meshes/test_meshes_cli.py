@@ -1,19 +1,20 @@
-"""The command a case's Allrun calls: meshes/make <name> [key=value ...] --case DIR."""
+"""The command a case's Allrun calls: ``python -m cfddem.meshes <name> [key=value ...] --case DIR``
+(``cfddem meshes``, ``cfddem-meshes``)."""
 from __future__ import annotations
 
 import json
 import subprocess
+import sys
 from pathlib import Path
 
 import pytest
 
 from cfddem.closures import G
 
-MAKE = Path(__file__).resolve().parents[2] / "meshes" / "make"
-
 
 def make(*args: str) -> subprocess.CompletedProcess:
-    return subprocess.run([str(MAKE), *args], capture_output=True, text=True, timeout=120)
+    return subprocess.run([sys.executable, "-m", "cfddem.meshes", *args], capture_output=True,
+                          text=True, timeout=120)
 
 
 def test_make_writes_the_case(openfoam, tmp_path):
@@ -49,10 +50,17 @@ def test_make_writes_the_case(openfoam, tmp_path):
 def test_make_rejects_bad_input(tmp_path, args, message):
     r = make(*args, "--case", str(tmp_path))
     assert r.returncode == 2 and message in r.stderr
+    assert r.stderr.startswith("cfddem meshes: "), r.stderr
     assert not (tmp_path / "constant").exists()
 
 
-def test_make_lists_presets():
-    r = make("--list")
-    assert r.returncode == 0
+@pytest.mark.parametrize("how", ["python -m", "cfddem"])
+def test_make_lists_presets(how):
+    """As the module and through the package's dispatcher (a subpackage's __main__)."""
+    if how == "cfddem":
+        exe = Path(sys.executable).with_name("cfddem")
+        r = subprocess.run([exe, "meshes", "--list"], capture_output=True, text=True, timeout=120)
+    else:
+        r = make("--list")
+    assert r.returncode == 0, r.stderr
     assert all(n in r.stdout for n in ("chute-dry", "chute-wet", "constriction-3d"))

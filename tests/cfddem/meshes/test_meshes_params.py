@@ -6,8 +6,8 @@ import math
 import pytest
 
 from cfddem.closures import G
-from meshes import Chute, Constriction, params
-from meshes.params import coerce
+from cfddem.meshes import Chute, Constriction, params
+from cfddem.meshes.params import coerce
 
 # (family, parameters, name the message must start with)
 BAD = [

@@ -1,20 +1,19 @@
-"""meshes.confinedsphere: the sphere-in-pipe meshes of cases/verification/confinedSphere."""
+"""cfddem.meshes.confinedsphere: the sphere-in-pipe meshes of cases/verification/confinedSphere."""
 from __future__ import annotations
 
 import json
 import math
 import subprocess
+import sys
 from pathlib import Path
 
 import pytest
 
-from meshes.confinedsphere import ConfinedSphere
-
-PROJECT = Path(__file__).resolve().parents[2]
+from cfddem.meshes.confinedsphere import ConfinedSphere
 
 
 def _make(case: Path, *args: str) -> subprocess.CompletedProcess:
-    return subprocess.run([str(PROJECT / "meshes" / "make"), *args, "--case", str(case)],
+    return subprocess.run([sys.executable, "-m", "cfddem.meshes", *args, "--case", str(case)],
                           capture_output=True, text=True)
 
 
