@@ -20,7 +20,6 @@ from cfddem.particlevtk import convert
 from vtkfiles import check_against_dumps as _check
 from vtkfiles import read_pvd, read_vtu
 
-ROOT = Path(__file__).resolve().parents[2]
 DT = 2.5e-5
 COLS = "id type x y z vx vy vz radius mass".split()
 COUPLING = """FoamFile { version 2.0; format ascii; class dictionary; object couplingProperties; }
@@ -137,18 +136,16 @@ def test_growing_multiframe_file_and_a_frame_being_written(case):
 
 
 def test_command_line(case):
-    env = dict(os.environ, PYTHONPATH=str(ROOT))
     cmd = [sys.executable, "-m", "cfddem.particlevtk", "--case", str(case)]
-    p = subprocess.run(cmd, capture_output=True, text=True, env=env, timeout=60)
+    p = subprocess.run(cmd, capture_output=True, text=True, timeout=60)
     assert p.returncode == 0, p.stderr
     assert "no particle dumps" in p.stdout and (case / "myChute.foam").exists()
     assert not (case / "dem/out/vtk").exists()
     dump(case, 40, 3)
-    p = subprocess.run(cmd + ["--dt", "1e-3"], capture_output=True, text=True, env=env,
-                       timeout=60)
+    p = subprocess.run(cmd + ["--dt", "1e-3"], capture_output=True, text=True, timeout=60)
     assert p.returncode == 0, p.stderr
     assert "1 frame(s) converted" in p.stdout and "dem/out/particles.pvd" in p.stdout
     assert read_pvd(case / "dem/out/particles.pvd")[0][0] == pytest.approx(0.04)
     (case / "constant/couplingProperties").unlink()
-    p = subprocess.run(cmd + ["--force"], capture_output=True, text=True, env=env, timeout=60)
+    p = subprocess.run(cmd + ["--force"], capture_output=True, text=True, timeout=60)
     assert p.returncode == 1 and "--dt" in p.stderr

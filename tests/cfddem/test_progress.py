@@ -6,20 +6,16 @@ for the next look, the last state shown when the run ends (SIGTERM to the real c
 from __future__ import annotations
 
 import io
-import os
 import signal
 import subprocess
 import sys
 import time
-from pathlib import Path
 
 import pytest
 
 from cfddem import progress
 from cfddem.progressbar import ProgressBar, hms, track
 from cfddem.statusline import StatusLine
-
-ROOT = Path(__file__).resolve().parents[2]
 
 
 class Clock:
@@ -157,8 +153,8 @@ def test_the_command_follows_a_growing_log_and_ends_on_sigterm(tmp_path):
     log.write_text(LOG)
     cmd = [sys.executable, "-m", "cfddem.progress", str(log), "--offset", str(len(LOG)),
            "--every", "0", "--poll", "0.05"]
-    proc = subprocess.Popen(cmd, cwd=ROOT, env=dict(os.environ, PYTHONPATH=str(ROOT)),
-                            stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    proc = subprocess.Popen(cmd, cwd=tmp_path, stdout=subprocess.PIPE, stderr=subprocess.PIPE,
+                            text=True)
     try:
         with open(log, "a") as f:
             for line in RUN.splitlines(keepends=True):
