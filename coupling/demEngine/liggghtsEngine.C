@@ -532,3 +532,22 @@ Foam::label Foam::liggghtsEngine::nGlobal() const
 {
     return lammps_get_natoms(lmp_);
 }
+
+
+void Foam::liggghtsEngine::box
+(
+    FixedList<bool, 3>& periodic,
+    FixedList<scalar, 3>& lo,
+    FixedList<scalar, 3>& hi
+) const
+{
+    bool p[3];
+    double l[3], h[3];
+    liggghtsInternals::periodicBox(lmp_, p, l, h);
+    for (direction d = 0; d < 3; ++d)
+    {
+        periodic[d] = p[d];
+        lo[d] = l[d];
+        hi[d] = h[d];
+    }
+}

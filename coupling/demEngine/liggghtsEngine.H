@@ -109,6 +109,17 @@ public:
 
     //- Total number of atoms in the DEM
     label nGlobal() const;
+
+    //- The input file (for messages)
+    const fileName& inputFile() const { return inputFile_; }
+
+    //- The DEM box: periodic along each axis ('boundary p'), its bounds
+    void box
+    (
+        FixedList<bool, 3>& periodic,
+        FixedList<scalar, 3>& lo,
+        FixedList<scalar, 3>& hi
+    ) const;
 };
 
 } // End namespace Foam

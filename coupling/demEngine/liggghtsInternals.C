@@ -26,6 +26,21 @@ long liggghtsInternals::timestep(void* lmp)
 }
 
 
+void liggghtsInternals::periodicBox
+(
+    void* lmp, bool periodic[3], double lo[3], double hi[3]
+)
+{
+    const LAMMPS_NS::Domain* d = static_cast<LAMMPS_NS::LAMMPS*>(lmp)->domain;
+    for (int i = 0; i < 3; ++i)
+    {
+        periodic[i] = d->periodicity[i] != 0;
+        lo[i] = d->boxlo[i];
+        hi[i] = d->boxhi[i];
+    }
+}
+
+
 std::string liggghtsInternals::variable(void* lmp, const char* name)
 {
     LAMMPS_NS::Variable* v = static_cast<LAMMPS_NS::LAMMPS*>(lmp)->input->variable;

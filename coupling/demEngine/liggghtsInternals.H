@@ -22,6 +22,9 @@ namespace liggghtsInternals
     //- The current time step number
     long timestep(void* lmp);
 
+    //- The box's periodic flags (LIGGGHTS 'boundary p') and its bounds
+    void periodicBox(void* lmp, bool periodic[3], double lo[3], double hi[3]);
+
     //- A variable's value as text ("" if the input defines none)
     std::string variable(void* lmp, const char* name);
 }

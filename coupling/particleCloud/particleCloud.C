@@ -45,6 +45,16 @@ Foam::particleCloud::particleCloud
     demSteps_(0),
     diagnostics_(mesh.time())
 {
+    // The fluid mesh and the DEM must wrap along the same axes with the
+    // same period (a dry scene has no coupling to agree with)
+    if (!control.dry())
+    {
+        FixedList<bool, 3> demPeriodic;
+        FixedList<scalar, 3> lo, hi;
+        engine_.box(demPeriodic, lo, hi);
+        locate_->periodic().checkDem(demPeriodic, lo, hi, engine_.inputFile());
+    }
+
     // A scene models only what it names: no entry, no force
     const dictionary& fDict = control.subDict("forceModels");
     for (const entry& e : fDict)
@@ -85,6 +95,7 @@ void Foam::particleCloud::gather(volScalarField& eps)
     misfitIndex_.clear();
     label lastCell = -1;
     const bool filter = control_.anyUncoupled();
+    const periodicBox& periodic = locate_->periodic();
     for (int i = 0; i < n; ++i)
     {
         // Atoms of an uncoupled type (fixed wall particles behind the mesh's
@@ -94,7 +105,12 @@ void Foam::particleCloud::gather(volScalarField& eps)
             cache_[i].cell = -1;
             continue;
         }
-        const point x(engine_.x(i)[0], engine_.x(i)[1], engine_.x(i)[2]);
+        // LIGGGHTS wraps an atom across a periodic face only at its next
+        // neighbour-list rebuild: its image in the box is located
+        const point x
+        (
+            periodic.wrap(point(engine_.x(i)[0], engine_.x(i)[1], engine_.x(i)[2]))
+        );
         const vector v(engine_.v(i)[0], engine_.v(i)[1], engine_.v(i)[2]);
         const scalar r = engine_.radius(i);
         const scalar rho = engine_.density(i);

@@ -12,8 +12,13 @@ fvVectorMatrix UEqn
 
 UEqn.relax();
 
-// eps g + Ksl Us + reactions of the explicit particle forces
-const volVectorField bodyForce("bodyForce", voidfractionFluid*g + KslUs + fExplicit);
+// eps g + Ksl Us + reactions of the explicit particle forces, and the mean
+// pressure gradient a periodic box cannot hold (meanPressureGradient)
+volVectorField bodyForce("bodyForce", voidfractionFluid*g + KslUs + fExplicit);
+if (drive.active())
+{
+    bodyForce += drive.force(voidfractionFluid, U, p, Ksl, KslUs, fExplicit, g);
+}
 
 if (pimple.momentumPredictor())
 {

@@ -98,6 +98,9 @@ surfaceScalarField phi
     fvc::interpolate(voidfractionFluid)*fvc::flux(U)
 );
 
+// The mean pressure gradient of a periodic box (none by default)
+meanPressureGradient drive(coupling, mesh);
+
 label pRefCell = 0;
 scalar pRefValue = 0.0;
 setRefCell(p, pimple.dict(), pRefCell, pRefValue);

@@ -23,6 +23,7 @@ Description
 #include "responseTimeCheck.H"
 #include "fluidVoidFraction.H"
 #include "progressMeter.H"
+#include "meanPressureGradient.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 

@@ -31,11 +31,14 @@ Foam::label Foam::cachedWalkLocate::locate
 
 Foam::label Foam::cachedWalkLocate::locate
 (
-    const point& p,
+    const point& p0,
     const label hint,
     scalar& margin
 ) const
 {
+    // A point beyond a periodic face (a DEM atom between neighbour-list
+    // rebuilds, a kernel part) is found at its image in the box
+    const point p(periodic_.wrap(p0));
     margin = 0;
     if (hint < 0 || hint >= mesh_.nCells())
     {

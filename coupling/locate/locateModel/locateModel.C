@@ -14,6 +14,7 @@ Foam::locateModel::locateModel(const dictionary& dict, const fvMesh& mesh)
     mesh_(mesh),
     localBox_(mesh.points(), false),
     planes_(mesh),
+    periodic_(mesh),
     maxWalkSteps_(dict.getOrDefault<label>("maxWalkSteps", defaultMaxWalkSteps))
 {
     if (maxWalkSteps_ < 1)
@@ -54,25 +55,29 @@ Foam::autoPtr<Foam::locateModel> Foam::locateModel::New
     }
     autoPtr<locateModel> model(cstrIter()(dict, mesh));
     Info<< "Coupling: locateModel " << modelType << ": "
-        << model->description() << nl;
+        << model->description() << nl
+        << "Coupling: periodic axes: " << model->periodic().description().c_str()
+        << nl;
     return model;
 }
 
 
 Foam::label Foam::locateModel::search(const point& p) const
 {
-    if (!localBox_.contains(p)) return -1;
-    return mesh_.findCell(p);
+    const point q(periodic_.wrap(p));
+    if (!localBox_.contains(q)) return -1;
+    return mesh_.findCell(q);
 }
 
 
 Foam::label Foam::locateModel::locate
 (
-    const point& p,
+    const point& p0,
     const label hint,
     scalar& margin
 ) const
 {
+    const point p(periodic_.wrap(p0));
     const label celli = locate(p, hint);
     margin = celli >= 0 ? insideMargin(p, celli) : 0;
     return celli;

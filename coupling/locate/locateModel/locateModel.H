@@ -17,6 +17,7 @@
 #include "runTimeSelectionTables.H"
 #include "boundBox.H"
 #include "cellFacePlanes.H"
+#include "periodicBox.H"
 
 namespace Foam
 {
@@ -33,6 +34,10 @@ protected:
     //- The cells' face planes, for the walk and the margins
     cellFacePlanes planes_;
 
+    //- The mesh's periodic axes: points are wrapped into the box before
+    //  they are searched for
+    periodicBox periodic_;
+
     //- Faces a walk crosses before it gives up and searches
     //  (couplingProperties 'maxWalkSteps')
     label maxWalkSteps_;
@@ -41,7 +46,8 @@ protected:
     //  boundary pass the box test
     static constexpr scalar boxTolerance = 1e-9;
 
-    //- Octree search in the local mesh, after a cheap box test
+    //- Octree search in the local mesh for p wrapped into the periodic
+    //  box, after a cheap box test
     label search(const point& p) const;
 
 public:
@@ -69,7 +75,7 @@ public:
     virtual label locate(const point& p, const label hint) const = 0;
 
     //- As above, and the distance p may move staying in the cell (0 when
-    //  not found)
+    //  not found); p is wrapped into the periodic box first
     virtual label locate
     (
         const point& p,
@@ -84,6 +90,8 @@ public:
     const boundBox& localBox() const { return localBox_; }
 
     const cellFacePlanes& planes() const { return planes_; }
+
+    const periodicBox& periodic() const { return periodic_; }
 
     //- Faces a walk from a known cell crosses at most (this model's walk
     //  and the walks of the void-fraction parts)

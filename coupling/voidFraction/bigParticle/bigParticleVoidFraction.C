@@ -42,6 +42,8 @@ Foam::scalar Foam::bigParticleVoidFraction::addParticle
     const vectorField& C = mesh_.cellCentres();
     const scalarField& V = mesh_.cellVolumes();
     const labelListList& cc = mesh_.cellCells();
+    // Across periodic faces too: distances to the nearest image
+    const periodicBox& periodic = locate_.periodic();
     const scalar R = radiusFactor_*r;
     const scalar R2 = sqr(R);
 
@@ -61,12 +63,16 @@ Foam::scalar Foam::bigParticleVoidFraction::addParticle
         DynamicList<label> next;
         for (const label c : front)
         {
-            const scalar dist2 = magSqr(C[c] - p);
+            const scalar dist2 = magSqr(periodic.minimumImage(C[c] - p));
             const bool in = dist2 <= R2;
             margin = min(margin, mag(Foam::sqrt(dist2) - R));
             if (in) covered.append(c);
             if (!in && c != celli) continue;
             for (const label n : cc[c])
+            {
+                if (visited.insert(n)) next.append(n);
+            }
+            for (const label n : periodic.cyclicNeighbours(c))
             {
                 if (visited.insert(n)) next.append(n);
             }
