@@ -9,7 +9,8 @@ slip velocity ``|u_f - v_p|`` [m/s], ``U`` a superficial velocity ``eps u_f`` [m
 * dense suspensions: Ergun (1952) pressure gradient and momentum-exchange coefficient,
   Wen & Yu (1966), Gidaspow (1994) (Ergun below ``eps = 0.8``, Wen-Yu above), Di Felice (1994)
   with Dallavalle's drag coefficient, the forms libcoupling's force models use;
-* fluidized-bed expansion: Richardson & Zaki (1954), ``U/u_t = eps^n``, with the exponent ``n``
+* fluidized-bed expansion and hindered settling: Richardson & Zaki (1954), ``U/u_t = eps^n``
+  (the slip of a settling suspension ``u_t eps^(n-1)``), with the exponent ``n``
   from a named correlation: Richardson & Zaki's own piecewise fit, Garside & Al-Dibouni (1977),
   Khan & Richardson (1989) or Rowe (1987). They differ by a few percent in ``n``; a reference
   says which one it uses.
@@ -122,6 +123,14 @@ def richardson_zaki_void_fraction(U: float, u_t: float, n: float) -> float:
     ``U/u_t = eps^n``; ``u_t`` the terminal velocity (or Richardson-Zaki's ``u_i`` with
     :func:`richardson_zaki_wall_velocity`)."""
     return (U / u_t) ** (1 / n)
+
+
+def richardson_zaki_slip(u_t: float, eps: float, n: float) -> float:
+    """Mean slip velocity ``|u_f - v_p|`` of a homogeneous suspension settling in a closed
+    vessel (zero net volume flux), Richardson & Zaki: the particles settle at ``u_t eps^n``, the
+    fluid rises at ``(1-eps)/eps`` times that, so the slip is ``u_t eps^(n-1)``."""
+    _positive("eps", eps)
+    return u_t * eps ** (n - 1)
 
 
 def richardson_zaki_wall_velocity(u_t: float, d: float, D: float) -> float:

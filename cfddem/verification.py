@@ -16,6 +16,10 @@ dictionaries, the references are the functions the tests use:
   void fraction against Richardson–Zaki (:mod:`cfddem.fluidbed`), per bed sample, averaged
   over t ≥ 0.2 s (the second half of a shorter run);
   ``t [s]``, ``dP_run [Pa]``, ``dP_reference [Pa]``, ``eps_run``, ``eps_reference``.
+* ``homogeneousSettling``: the mean slip velocity of a periodic suspension against the drag
+  law's force balance and Richardson–Zaki with Garside & Al-Dibouni's exponent
+  (:mod:`cfddem.homogeneous`); ``t [s]``, ``slip_run [m/s]``, ``slip_drag_law [m/s]``,
+  ``slip_richardson_zaki [m/s]``.
 * ``confinedSphere``: each run of ``run/results.txt`` against the reference the Allrun wrote
   there, Haberman–Sayre or the standard drag curve (:mod:`cfddem.dragcoefficient`); ``regime``,
   ``method``, ``n``, ``cells``, ``Cd_run``, ``Cd_reference``, ``error``.
@@ -33,7 +37,7 @@ from pathlib import Path
 
 import numpy as np
 
-from . import diagnostics
+from . import diagnostics, homogeneous
 from .closures import ergun_gradient
 from .ergun import lattice_void_fraction
 from .fluidbed import (
@@ -243,6 +247,38 @@ def fluidized_bed(case: Path, out: Path) -> dict[str, object]:
                               f" vs {eps_rz:.3f} (Richardson-Zaki), {100 * r['eps_error']:.1f} %"}
 
 
+def homogeneous_settling(case: Path, out: Path) -> dict[str, object]:
+    """The mean slip over the second half of the run against the drag law's homogeneous
+    suspension and Richardson-Zaki / Garside & Al-Dibouni (:mod:`cfddem.homogeneous`)."""
+    r = homogeneous.evaluate(case)
+    t, slip = homogeneous.slip_history(case)
+    summary = {"solid fraction": r["phi"], "particles": r["particles"], "drag law": r["drag"],
+               "Re_t (isolated bead, drag law)": r["Re_t"], "Re_p (eps slip d/nu)": r["Re_p"],
+               f"slip run [m/s] (t >= {r['t_from']:g} s)": r["slip_run"],
+               "slip drag law [m/s]": r["slip_drag"], "error vs drag law": r["error_drag"],
+               "slip Richardson-Zaki [m/s]": r["slip_rz"], "n Garside-Al-Dibouni": r["n"],
+               "deviation from Richardson-Zaki": r["error_rz"], "ranks": r["ranks"],
+               "reference": "drag = buoyant weight (formulation B); u_t eps^(n-1), n Garside & "
+                            "Al-Dibouni, u_t of the drag law at eps = 1 (cfddem.homogeneous)"}
+    write_table(out / "verification.csv", {
+        "t [s]": t, "slip_run [m/s]": slip,
+        "slip_drag_law [m/s]": np.full_like(t, r["slip_drag"]),
+        "slip_richardson_zaki [m/s]": np.full_like(t, r["slip_rz"])}, summary)
+    plt, fig, (ax,) = _figure()
+    ax.plot(t, slip, "-", color="C0", label="vansDemFoam")
+    ax.axhline(r["slip_drag"], color="k", lw=1, label=f"{r['drag']}: drag = buoyant weight")
+    ax.axhline(r["slip_rz"], color="C3", ls="--", lw=1,
+               label=f"Richardson–Zaki, n = {r['n']:.3f} (Garside–Al-Dibouni)")
+    ax.axvline(r["t_from"], color="0.6", ls=":", lw=1)
+    ax.set_xlabel("t [s]"); ax.set_ylabel("mean slip velocity [m/s]"); ax.legend(fontsize=8)
+    ax.set_title(f"homogeneousSettling: φ = {r['phi']:.2f}, Re_t = {r['Re_t']:.3g}")
+    _save(plt, fig, out / "verification.png")
+    return summary | {"line": f"phi {r['phi']:.3f}, Re_t {r['Re_t']:.3g}: slip {r['slip_run']:.5g}"
+                              f" m/s (run) vs {r['slip_drag']:.5g} m/s ({r['drag']} force "
+                              f"balance), error {100 * r['error_drag']:+.3f} %; Richardson-Zaki "
+                              f"{r['slip_rz']:.5g} m/s, deviation {100 * r['error_rz']:+.1f} %"}
+
+
 CONFINED_COLUMNS = ["regime", "method", "n", "cells", "wall_s", "Cd_run", "Cd_reference",
                     "error"]
 
@@ -281,7 +317,7 @@ def confined_sphere(case: Path, out: Path) -> dict[str, object]:
 REPORTS: dict[str, Callable[[Path, Path], dict[str, object]]] = {
     "settlingSphere": settling_sphere, "ergunBed": ergun_bed,
     "lubricationPair": lubrication_pair, "fluidizedBed": fluidized_bed,
-    "confinedSphere": confined_sphere,
+    "confinedSphere": confined_sphere, "homogeneousSettling": homogeneous_settling,
 }
 
 

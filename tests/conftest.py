@@ -19,6 +19,7 @@ QUICK = (
     "cfddem/",      # the package, its geometries (cfddem/meshes/) among it
     "coupling/forceModels/test_force_tables.py",
     "coupling/test_bad_input.py",
+    "coupling/test_periodic.py::test_periodic_mismatch_is_a_clear_error",
     "cases/test_smokeBox.py::test_smoke_coupled_chain[1-None]",
     "setup/test_lint.py",
 )
