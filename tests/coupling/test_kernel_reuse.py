@@ -25,6 +25,11 @@ TABLE = [
      0.003, "0.003"),
     ("divided_2ranks", "smokeBox", [(CP, "voidFractionModel", "divided")], ["parallel"],
      0.003, "0.003"),
+    # the periodic box at phi 0.4, Re_t 100: the beads fall through the periodic z faces, their
+    # positions wrapped and their parts found across the faces
+    ("divided_periodic", "verification/homogeneousSettling", [
+        (CP, "voidFractionModel", "divided"), ("constant/transportProperties", "nu", 1.2619e-6),
+        ("system/blockMeshDict", "scale", 0.0010939048394478879)], [], 0.03, "0.03"),
     # 6 mm spheres in 3 mm cells, fluidized: the staircase changes as they move
     ("bigParticle_serial", "column", [
         (CP, "voidFractionModel", "bigParticle"), (CP, "dem/variables/dp", 0.006),
