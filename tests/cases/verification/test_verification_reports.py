@@ -1,6 +1,6 @@
 """Every verification Allrun ends with its run against its reference (cfddem.verification,
 from the reference functions the tests use): post/verification.csv with the case's columns and
-its summary as '# key: value' lines, and post/verification.png. The three cheapest cases run for
+its summary as '# key: value' lines, and post/verification.png. The four cheapest cases run for
 real (a few seconds each), their reported errors within the tolerances of their own tests;
 confinedSphere's report is made from a results.txt of its README's rows (its runs are minutes)."""
 from __future__ import annotations
@@ -20,6 +20,8 @@ TABLE = [
     ("ergunBed", ["z [m]", "p_run [Pa]", "p_reference [Pa]"], "error", 0.02),
     ("lubricationPair", ["t [s]", "gap [m]", "v_run [m/s]", "v_reference [m/s]"],
      "max error (of v0, while v > 0.05 v0)", 0.05),
+    ("homogeneousSettling", ["t [s]", "slip_run [m/s]", "slip_drag_law [m/s]",
+                             "slip_richardson_zaki [m/s]"], "error vs drag law", 1e-4),
 ]
 
 
