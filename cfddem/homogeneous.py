@@ -90,6 +90,27 @@ def references(drag: str, eps: float, d: float, rho_p: float, rho_f: float, nu: 
             "Re_t": re_t, "n": n, "slip_rz": richardson_zaki_slip(ut, eps, n)}
 
 
+def random_suspension(n: int, box: float, d: float, seed: int,
+                      max_tries: int = 1000) -> np.ndarray:
+    """n non-overlapping spheres of diameter d placed uniformly at random in a periodic cube of
+    side box (random sequential addition with the nearest-image distance): an (n, 3) array.
+    Fails beyond the reach of sequential addition (about 0.38 solid fraction)."""
+    rng = np.random.default_rng(seed)
+    x = np.empty((n, 3))
+    for i in range(n):
+        for _ in range(max_tries):
+            p = rng.uniform(0.0, box, 3)
+            r = x[:i] - p
+            r -= box * np.round(r / box)
+            if not i or np.min(np.einsum("ij,ij->i", r, r)) >= d * d:
+                x[i] = p
+                break
+        else:
+            raise ValueError(f"random_suspension: no room for sphere {i + 1} of {n} "
+                             f"(solid fraction {n * math.pi / 6 * d**3 / box**3:.3f})")
+    return x
+
+
 def read_particle_velocity(case: Path, dt_dem: float) -> tuple[np.ndarray, np.ndarray]:
     """(t, mean particle velocity [n, 3]) of dem/out/velocity.txt (fix ave/time: step vx vy vz)."""
     data = np.loadtxt(case / "dem" / "out" / "velocity.txt", comments="#", ndmin=2)

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import math
 
+import numpy as np
 import pytest
 
 from cfddem import closures as c
@@ -55,3 +56,19 @@ def test_unknown_drag_law_names_the_file_and_key():
     with pytest.raises(ValueError, match=r"constant/couplingProperties: forceModels/drag type "
                                          r"Beetstra.*DiFelice"):
         h.drag_law_slip("Beetstra", 0.7, D, RHO_P, RHO_F, 1e-6)
+
+
+def test_random_suspension_has_no_overlap_across_the_periodic_faces():
+    box, d, n = 0.011, 1e-3, 512            # solid fraction 0.2
+    x = h.random_suspension(n, box, d, seed=3)
+    assert x.shape == (n, 3) and (x >= 0).all() and (x < box).all()
+    r = x[:, None, :] - x[None, :, :]
+    r -= box * np.round(r / box)
+    dist = np.sqrt((r**2).sum(-1)) + np.eye(n) * box
+    assert dist.min() >= d
+    np.testing.assert_array_equal(x, h.random_suspension(n, box, d, seed=3))
+
+
+def test_random_suspension_too_dense_is_a_clear_error():
+    with pytest.raises(ValueError, match="no room for sphere"):
+        h.random_suspension(1000, 0.008, 1e-3, seed=1, max_tries=50)

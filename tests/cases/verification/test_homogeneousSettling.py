@@ -16,6 +16,11 @@ isolated bead's terminal Reynolds number Re_t of 0.5 and 100 (cfddem/homogeneous
 - the drive: the mean pressure gradient the uniform fluid force stands for is the mixture's
   weight, (eps rho_f + phi rho_p) g, at steady state (exact, whatever the drag law); one row
   prescribes that gradient instead (`fixed`): the same slip;
+- a random suspension (the same 512 beads placed at random, cfddem.homogeneous.random_suspension)
+  with the diffusion smoothing over 3 d: within TOL_RANDOM of the force balance, a regression
+  check (marker `regression`: measured -0.31 % and -0.22 %, -0.35 % on 2 ranks; without
+  smoothing the cells' eps scatter 0.63 ... 0.96 and the slip is +2.6 % / -0.75 % off, in the
+  case's README);
 - the physics comparison, Richardson-Zaki with Garside & Al-Dibouni's exponent, is printed with
   the drag law (Di Felice is not Richardson-Zaki: its deviation, +8 ... +31 %, is the law's own,
   in the case's README), not asserted.
@@ -29,12 +34,13 @@ import pytest
 from cfddem import caselayer, diagnostics
 from cfddem.closures import G
 from cfddem.foamcase import copy_case, run, set_entry
-from cfddem.homogeneous import evaluate
+from cfddem.homogeneous import evaluate, random_suspension
 
 CP = "constant/couplingProperties"
 TOL_DRAG = 1e-4
 TOL_STEADY = 1e-4
 TOL_DRIVE = 1e-6
+TOL_RANDOM = 0.01
 N_PARTICLES = 512
 
 # id, solid-fraction preset, Reynolds-number preset, void-fraction model, ranks, drive
@@ -80,3 +86,33 @@ def test_slip_is_the_drag_law_force_balance(tmp_path, row):
     assert abs(r["error_drag"]) < TOL_DRAG
     mixture = (r["eps"] * r["rho_f"] + r["phi"] * r["rho_p"]) * G
     assert -_mean_pressure_gradient(case) == pytest.approx(mixture, rel=TOL_DRIVE)
+
+
+RANDOM = [("phi0.2-stokes-random-b3", "phi0.2", "stokes", 1),
+          ("phi0.2-inertial-random-b3", "phi0.2", "inertial", 1),
+          ("phi0.2-inertial-random-b3-2ranks", "phi0.2", "inertial", 2)]
+
+
+@pytest.mark.regression
+@pytest.mark.parametrize("row", RANDOM, ids=[r[0] for r in RANDOM])
+def test_random_suspension_with_smoothing(tmp_path, row):
+    """Regression check: the tolerance is set from the values measured when it was written."""
+    name, phi, regime, ranks = row
+    case = copy_case("verification/homogeneousSettling", tmp_path)
+    caselayer.clean(case)
+    run(["python", "-m", "cfddem.caselayer", "preset", "--case", ".", phi, regime], cwd=case)
+    box = 8 * float(caselayer.read(case / "system/blockMeshDict")["scale"])
+    d = float(caselayer.read(case / CP)["dem"]["variables"]["dp"])
+    x = random_suspension(N_PARTICLES, box, d, seed=1)
+    (case / "constant/particlePositions").write_text(
+        "".join(f"{a:.17g} {b:.17g} {c:.17g} {d:.17g}\n" for a, b, c in x))
+    set_entry(case, CP, "dem/positionsFile", '"constant/particlePositions"')
+    set_entry(case, CP, "dem/positionsDensity", RHO_P)
+    set_entry(case, CP, "smoothing", "{ model diffusion; bandwidth 3; }")
+    run(["./Allrun"] + (["parallel"] if ranks > 1 else []), cwd=case, timeout=600)
+    r = evaluate(case)
+    print(f"{name}: slip {r['slip_run']:.6g} m/s, {r['drag']} {r['slip_drag']:.6g} m/s "
+          f"({100 * r['error_drag']:+.3f} %), Richardson-Zaki {100 * r['error_rz']:+.2f} %")
+    assert set(diagnostics.table(case)["particles"]) == {N_PARTICLES}
+    assert r["phi"] == pytest.approx(float(phi[3:]), rel=1e-9) and r["ranks"] == ranks
+    assert abs(r["error_drag"]) < TOL_RANDOM
