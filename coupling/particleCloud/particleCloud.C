@@ -417,7 +417,10 @@ void Foam::particleCloud::computeForces
     {
         if (m.pairwise())
         {
-            m.addPairForces(held_.x, held_.v, held_.d, heldForce_);
+            m.addPairForces
+            (
+                held_.x, held_.v, held_.d, locate_->periodic(), heldForce_
+            );
         }
     }
     timers_.add(stageTimers::pairs, clock.timeIncrement());

@@ -10,6 +10,9 @@ cyclic pairs along x, y and z, LIGGGHTS `boundary p p p`).
   serial, and on 2 ranks cut normal to z (the z pair becomes processorCyclic: the shift is then
   along x and y, whose cyclic pairs stay on each rank).
 - Particle volume: sum pi d^3/6 = sum (1 - eps) V in every run (nothing lost across a face).
+- Lubrication across a periodic face: two beads closing head-on across the x faces slow down
+  exactly as the same pair closing in the middle of the box (and not as a pair without
+  lubrication).
 - The DEM and the mesh must agree: a clear error naming the file and the key when LIGGGHTS is
   not periodic along a cyclic axis, when the mesh has no cyclic pair along a LIGGGHTS-periodic
   axis, when the periods differ, and when the drive meets the pressureGradient force.
@@ -125,6 +128,53 @@ def test_void_fraction_moves_with_the_particles_across_periodic_faces(tmp_path, 
     tol = 1e-8 if smoothing else 1e-10
     np.testing.assert_allclose(1 - eps_b, _shift_cells(1 - eps_a, *shift), rtol=0,
                                atol=tol * (1 - eps_a).max())
+
+
+def _last_dump(case) -> dict[int, np.ndarray]:
+    """id -> (vx, vy, vz) of the last LIGGGHTS dump (dem/out/dump.<step>.liggghts)."""
+    dumps = sorted((case / "dem/out").glob("dump.*.liggghts"), key=lambda p: int(p.name.split(".")[1]))
+    lines = dumps[-1].read_text().splitlines()
+    cols = lines[8].split()[2:]
+    out = {}
+    for line in lines[9:]:
+        row = dict(zip(cols, line.split()))
+        out[int(row["id"])] = np.array([float(row[k]) for k in ("vx", "vy", "vz")])
+    return out
+
+
+def _pair(tmp_path, across: bool, lubrication: bool) -> dict[int, np.ndarray]:
+    """Two 1 mm beads 0.1 mm apart closing head-on along x at 2 x 10 mm/s, no gravity, across
+    the x faces or in the middle of the box; 40 coupling steps."""
+    case = _copy(tmp_path)
+    L = _box(case)
+    x1 = L - 5e-4 if across else 0.5 * L - 5e-4
+    x2 = x1 + 1.1e-3 - (L if across else 0)
+    y = z = 0.5 * L
+    (case / "constant/particlePositions").write_text(
+        f"{x1:.17g} {y:.17g} {z:.17g} 0.001 0.01 0 0\n{x2:.17g} {y:.17g} {z:.17g} 0.001 -0.01 0 0\n")
+    set_entry(case, CP, "dem/positionsFile", '"constant/particlePositions"')
+    set_entry(case, CP, "dem/positionsDensity", 2500)
+    set_entry(case, CP, "dem/variables/dumpEvery", 40)
+    if lubrication:
+        set_entry(case, CP, "forceModels/lubrication", "{ type lubrication; }")
+    _text(case, "constant/g", "(0 0 -9.81)", "(0 0 0)")
+    set_entry(case, "system/controlDict", "endTime", 40 * DT)
+    script = ('. "$CFDDEM_PROJECT/etc/caseFunctions" && mkdir -p dem/out && '
+              "runApplication blockMesh && runApplication vansDemFoam")
+    r = run(["bash", "-c", script], cwd=case, timeout=300, check=False)
+    assert r.returncode == 0, (case / "log.vansDemFoam").read_text()[-3000:]
+    return _last_dump(case)
+
+
+def test_lubrication_acts_across_periodic_faces(tmp_path):
+    across = _pair(tmp_path / "across", True, True)
+    middle = _pair(tmp_path / "middle", False, True)
+    free = _pair(tmp_path / "free", False, False)
+    assert sorted(across) == sorted(middle) == sorted(free)
+    for i in across:
+        np.testing.assert_allclose(across[i], middle[i], rtol=1e-9, atol=1e-12)
+        # the lubrication force is felt: the pair closes slower than without it
+        assert abs(middle[i][0]) < abs(free[i][0]) * (1 - 1e-3)
 
 
 def _text(case, file: str, old: str, new: str) -> None:

@@ -19,6 +19,7 @@
 #include "couplingControl.H"
 #include "particleSample.H"
 #include "pointField.H"
+#include "periodicBox.H"
 #include "scalarField.H"
 
 namespace Foam
@@ -90,12 +91,14 @@ public:
     //  V_p): the particle response time's short-side estimate
     virtual scalar apparentMassCoefficient() const { return 0; }
 
-    //- Add pair forces among the given particles (pairwise models only)
+    //- Add pair forces among the given particles (pairwise models only),
+    //  pairs across the periodic faces of the box included
     virtual void addPairForces
     (
         const UList<point>& x,
         const UList<vector>& v,
         const UList<scalar>& d,
+        const periodicBox& periodic,
         UList<vector>& F
     ) const
     {}

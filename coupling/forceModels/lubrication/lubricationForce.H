@@ -54,6 +54,7 @@ public:
         const UList<point>& x,
         const UList<vector>& v,
         const UList<scalar>& d,
+        const periodicBox& periodic,
         UList<vector>& F
     ) const override;
 };

@@ -48,6 +48,9 @@ public:
 
     scalar period(const direction d) const { return box_.span()[d]; }
 
+    //- The mesh's global box
+    const boundBox& box() const { return box_; }
+
     //- The point moved by whole periods into the box along periodic axes
     point wrap(const point& p) const
     {
