@@ -34,6 +34,19 @@ Foam::meanPressureGradient::meanPressureGradient
     }
     if (!active()) return;
 
+    // Formulation A puts -eps grad(p) on the fluid and -V grad(p) on the
+    // particles: the mean part would have to reach both, and the particles'
+    // side samples p only
+    if (formulationA_)
+    {
+        FatalIOErrorInFunction(dict)
+            << "meanPressureGradient (type " << driveNames[type_] << ") needs"
+            << " 'formulation B' in " << control.objectPath() << ": in"
+            << " formulation A the particles would have to feel the mean"
+            << " gradient through pressureGradient, which samples the periodic"
+            << " p only" << exit(FatalIOError);
+    }
+
     // The particles would feel only the periodic part of p
     const dictionary& forces = control.subDict("forceModels");
     for (const entry& e : forces)
@@ -80,20 +93,12 @@ Foam::tmp<Foam::volVectorField> Foam::meanPressureGradient::force
     if (type_ == driveType::fixed)
     {
         force_ = -gradient_;
-        if (formulationA_)
-        {
-            f.primitiveFieldRef() = -gradient_*eps.primitiveField();
-        }
-        else
-        {
-            f.primitiveFieldRef() = -gradient_;
-        }
+        f.primitiveFieldRef() = force_;
     }
     else
     {
         // Every other source of the fluid's momentum, summed: the viscous
-        // and (formulation B) pressure terms are divergences, zero over a
-        // periodic box; the drive cancels the rest, and puts back what the
+        // and pressure terms are divergences, zero over a periodic box; the drive cancels the rest, and puts back what the
         // mean momentum drifted from its start value (first order)
         const scalarField& V = mesh_.V();
         const scalar sumV = gSum(V);
@@ -106,7 +111,7 @@ Foam::tmp<Foam::volVectorField> Foam::meanPressureGradient::force
             sources += V[c]*
             (
                 e*g.value() + KslUs[c] + fExplicit[c] - Ksl[c]*U[c]
-              - (formulationA_ ? e : 1.0)*gradP[c]
+              - gradP[c]
             );
             momentum += V[c]*e*U[c];
         }

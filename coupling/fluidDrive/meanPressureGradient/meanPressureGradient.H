@@ -10,15 +10,14 @@
       type none;            default: no force
       type fixed;           a prescribed mean kinematic pressure gradient
       gradient (0 0 -14.7); [m/s^2] = grad(P)/rho_f: -gradient on the fluid
-                            (-eps gradient in formulation A)
       type mixtureWeight;   the uniform force that keeps the fluid's mean
                             momentum (sum of eps U V) at its start value:
                             at steady state it balances the weight of fluid
                             and particles (rho_mix g), whatever the drag law
 
     The particles do not see the mean gradient: their buoyancy must come
-    from 'archimedes' (the pressureGradient force samples the periodic p
-    only, so it is refused with a drive). The applied force and the mean
+    from 'archimedes' in formulation B (the pressureGradient force samples
+    the periodic p only, so it and formulation A are refused with a drive). The applied force and the mean
     pressure gradient it stands for [Pa/m] are in the log.
 \*---------------------------------------------------------------------------*/
 
