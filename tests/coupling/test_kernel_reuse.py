@@ -30,6 +30,10 @@ TABLE = [
     ("divided_periodic", "verification/homogeneousSettling", [
         (CP, "voidFractionModel", "divided"), ("constant/transportProperties", "nu", 1.2619e-6),
         ("system/blockMeshDict", "scale", 0.0010939048394478879)], [], 0.03, "0.03"),
+    # the same on 2 ranks cut normal to z: the beads cross the cut and the processorCyclic faces
+    ("divided_periodic_2ranks", "verification/homogeneousSettling", [
+        (CP, "voidFractionModel", "divided"), ("constant/transportProperties", "nu", 1.2619e-6),
+        ("system/blockMeshDict", "scale", 0.0010939048394478879)], ["parallel"], 0.02, "0.02"),
     # 6 mm spheres in 3 mm cells, fluidized: the staircase changes as they move
     ("bigParticle_serial", "column", [
         (CP, "voidFractionModel", "bigParticle"), (CP, "dem/variables/dp", 0.006),
