@@ -22,6 +22,7 @@ Commands (``python -m cfddem.caselayer``)::
     set FILE ENTRY VALUE [ENTRY VALUE ...]   # a/b/c entries; VALUE in OpenFOAM syntax
     preset --case DIR NAME [NAME ...]        # clean, then apply presets/NAME in turn
     clean --case DIR                         # remove the generated files
+    remove FILE ENTRY [ENTRY ...]            # (not in a tracked file)
     get FILE ENTRY                           # the merged value, in OpenFOAM syntax
 
 A preset is an OpenFOAM dictionary of blocks, one per case file, each holding the entries to
@@ -289,6 +290,9 @@ def main(argv: Sequence[str] | None = None) -> int:
     p = sub.add_parser("preset", help="clean the case's layer, then apply presets in turn")
     p.add_argument("--case", default=".")
     p.add_argument("names", nargs="+")
+    r = sub.add_parser("remove", help="remove entries of a dictionary (not a tracked file)")
+    r.add_argument("file")
+    r.add_argument("entries", nargs="+", metavar="ENTRY")
     c = sub.add_parser("clean", help="remove the generated files")
     c.add_argument("--case", default=".")
     g = sub.add_parser("get", help="print an entry of the merged dictionary")
@@ -307,6 +311,9 @@ def main(argv: Sequence[str] | None = None) -> int:
                 path = preset_path(case, name)
                 print(f"preset {path.name}:")
                 apply_preset(case, read_preset(path), source=str(path))
+        elif args.cmd == "remove":
+            for entry in args.entries:
+                remove_entry(args.file, entry)
         elif args.cmd == "clean":
             clean(Path(args.case))
         else:
