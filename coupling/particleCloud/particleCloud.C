@@ -1,6 +1,7 @@
 #include "particleCloud.H"
 #include "mathematicalConstants.H"
 #include "clockTime.H"
+#include "syncTools.H"
 
 namespace
 {
@@ -8,6 +9,28 @@ namespace
     // for, so that a move of exactly the margin (round-off in the face
     // distances) rebuilds
     constexpr Foam::scalar marginShrink = 1e-9;
+
+    // What the neighbouring ranks put on their side of the processor faces
+    // (kernel parts in this rank's cells) added to the cells on this side,
+    // divided by the cell's volume when V is given; collective
+    template<class Type>
+    void addFromAcross
+    (
+        const Foam::polyMesh& mesh,
+        Foam::List<Type>& faceBuffer,
+        Foam::UList<Type>& cells,
+        const Foam::scalarField* V
+    )
+    {
+        Foam::syncTools::swapBoundaryFaceList(mesh, faceBuffer);
+        const Foam::labelUList& own = mesh.faceOwner();
+        const Foam::label start = mesh.nInternalFaces();
+        forAll(faceBuffer, bf)
+        {
+            const Foam::label c = own[start + bf];
+            cells[c] += V ? faceBuffer[bf]/(*V)[c] : faceBuffer[bf];
+        }
+    }
 }
 
 Foam::particleCloud::particleCloud
@@ -32,6 +55,7 @@ Foam::particleCloud::particleCloud
     apparentMass_(false),
     nOwnHeld_(0),
     gathered_(false),
+    anyRemote_(false),
     nHeld_(0),
     volumeError_(0),
     clippedFraction_(0),
@@ -233,6 +257,9 @@ void Foam::particleCloud::computeVoidFraction(volScalarField& eps)
     const scalarField& V = mesh_.V();
     scalarField solid(mesh_.nCells(), 0);
     scalar sumVp = 0;
+    // Parts in the neighbouring ranks' cells, by processor face
+    List<scalar> remoteSolid(mesh_.nBoundaryFaces(), scalar(0));
+    bool remote = false;
     forAll(held_.x, i)
     {
         const scalar Vp =
@@ -240,8 +267,22 @@ void Foam::particleCloud::computeVoidFraction(volScalarField& eps)
         sumVp += Vp;
         for (label k = kernel_.begin(i); k < kernel_.end(i); ++k)
         {
-            solid[kernel_.cell(k)] += kernel_.weight(k)*Vp;
+            const label c = kernel_.cell(k);
+            if (particleKernel::isRemote(c))
+            {
+                remoteSolid[particleKernel::boundaryFace(c)] += kernel_.weight(k)*Vp;
+                remote = true;
+            }
+            else
+            {
+                solid[c] += kernel_.weight(k)*Vp;
+            }
         }
+    }
+    anyRemote_ = returnReduce(remote, orOp<bool>());
+    if (anyRemote_)
+    {
+        addFromAcross<scalar>(mesh_, remoteSolid, solid, nullptr);
     }
 
     // The smoothing length counts in the largest particle diameter held
@@ -341,6 +382,23 @@ void Foam::particleCloud::computeForces
         smoothed(DUDt, smoothDUDt);
         smoothingTime_ += smoothClock.elapsedTime();
     }
+    // The cells across processor faces, for the kernel parts there: the
+    // neighbouring ranks' values of what the particles sample, and buffers
+    // for what they deposit
+    List<vector> nbrU, nbrGradP, nbrDivTau, nbrDUDt;
+    List<scalar> nbrEps;
+    const label nRemote = anyRemote_ ? mesh_.nBoundaryFaces() : 0;
+    List<scalar> remoteK(nRemote, scalar(0));
+    List<vector> remoteKU(nRemote, Zero), remoteFE(nRemote, Zero);
+    if (anyRemote_)
+    {
+        syncTools::swapBoundaryCellList(mesh_, *Uc, nbrU);
+        syncTools::swapBoundaryCellList(mesh_, eps.primitiveField(), nbrEps);
+        if (gradP) syncTools::swapBoundaryCellList(mesh_, *gradP, nbrGradP);
+        if (divTau) syncTools::swapBoundaryCellList(mesh_, *divTau, nbrDivTau);
+        if (DUDt) syncTools::swapBoundaryCellList(mesh_, *DUDt, nbrDUDt);
+    }
+
     scalarField& K = Ksl.primitiveFieldRef();
     vectorField& KU = KslUs.primitiveFieldRef();
     vectorField& fE = fExplicit.primitiveFieldRef();
@@ -371,6 +429,16 @@ void Foam::particleCloud::computeForces
         {
             const label c = kernel_.cell(k);
             const scalar w = kernel_.weight(k);
+            if (particleKernel::isRemote(c))
+            {
+                const label bf = particleKernel::boundaryFace(c);
+                s.Uf += w*nbrU[bf];
+                s.eps += w*nbrEps[bf];
+                if (gradP) s.gradP += w*nbrGradP[bf];
+                if (divTau) s.divTau += w*nbrDivTau[bf];
+                if (DUDt) s.DUDt += w*nbrDUDt[bf];
+                continue;
+            }
             s.Uf += w*(*Uc)[c];
             s.eps += w*eps[c];
             if (gradP) s.gradP += w*(*gradP)[c];
@@ -396,11 +464,27 @@ void Foam::particleCloud::computeForces
         for (label k = kb; k < ke; ++k)
         {
             const label c = kernel_.cell(k);
+            if (particleKernel::isRemote(c))
+            {
+                // divided by the cell's volume on the rank that holds it
+                const label bf = particleKernel::boundaryFace(c);
+                const scalar w = kernel_.weight(k)/rhoF;
+                remoteK[bf] += w*f.beta;
+                remoteKU[bf] += w*f.beta*s.v;
+                remoteFE[bf] += w*f.fluidReaction;
+                continue;
+            }
             const scalar w = kernel_.weight(k)/(rhoF*V[c]);
             K[c] += w*f.beta;
             KU[c] += w*f.beta*s.v;
             fE[c] += w*f.fluidReaction;
         }
+    }
+    if (anyRemote_)
+    {
+        addFromAcross<scalar>(mesh_, remoteK, K, &V);
+        addFromAcross<vector>(mesh_, remoteKU, KU, &V);
+        addFromAcross<vector>(mesh_, remoteFE, fE, &V);
     }
     if (smoothExchange)
     {

@@ -81,6 +81,8 @@ class particleCloud
     DynamicList<vector> heldForce_;
     DynamicList<scalar> heldMass_;
     bool gathered_;
+    //- Does any rank's kernel reach across a processor face this step?
+    bool anyRemote_;
 
     // Diagnostics of the last step
     label nHeld_;                //!< particles located (global)

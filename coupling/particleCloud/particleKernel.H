@@ -2,7 +2,9 @@
     libcoupling: particleKernel
 
     The cells each particle covers and the share of the particle in each
-    (weights summing to 1), stored compressed (one offset per particle).
+    (weights summing to 1), stored compressed (one offset per particle). A
+    share in the cell across a processor face (the neighbouring rank's) is
+    an entry with a negative code: remote(boundary face).
     The void-fraction model builds it; the same weights then average
     particle quantities to cells and interpolate cell fields to particles,
     so that the two directions are exact adjoints (momentum conserved).
@@ -73,6 +75,14 @@ public:
         weights_.transfer(other.weights_);
         other.clear();
     }
+
+    //- An entry for the cell across boundary face bf (face index less the
+    //  internal faces) of a processor patch: a part of the particle that
+    //  lies in the neighbouring rank's mesh; its weight travels there
+    //  (codes from -2 down: -1 is never an entry)
+    static label remote(const label bf) { return -2 - bf; }
+    static bool isRemote(const label c) { return c < 0; }
+    static label boundaryFace(const label c) { return -2 - c; }
 
     label nParticles() const { return offsets_.size() - 1; }
     label begin(const label i) const { return offsets_[i]; }

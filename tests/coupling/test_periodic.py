@@ -83,6 +83,10 @@ def _shift_cells(eps: np.ndarray, di: int, dj: int, dk: int) -> np.ndarray:
 
 def _particles(L: float, model: str) -> np.ndarray:
     c = L / N
+    if model == "divided-zfaces":
+        return np.array([[0.37 * c, 0.41 * c, 1e-4, 1e-3],
+                         [2.2 * c, 1.6 * c, L - 2e-4, 1e-3],
+                         [1.7 * c, 2.2 * c, 2.4 * c, 1e-3]])
     if model == "bigParticle":
         # 3 mm across the xmin face on the row of cell centres: covers the centres of the
         # cells on both sides of it (1.28 and 1.48 mm away)
@@ -101,6 +105,10 @@ TRANSLATION = [
     ("bigParticle", "bigParticle", None, 1, (1, 1, 1)),
     ("divided-diffusion", "divided", "{ model diffusion; bandwidth 3; }", 1, (1, 1, 1)),
     ("divided-diffusion-2ranks", "divided", "{ model diffusion; bandwidth 3; }", 2, (1, 1, 0)),
+    # beads across the z faces only (processorCyclic on 2 ranks), moved along z too: their
+    # parts there go to the cells across on the other rank (a part beyond an edge or a corner
+    # lands in the face neighbour, an approximation this row keeps out)
+    ("divided-2ranks-across-z", "divided-zfaces", None, 2, (1, 1, 1)),
 ]
 
 
@@ -113,15 +121,20 @@ def test_void_fraction_moves_with_the_particles_across_periodic_faces(tmp_path, 
     p = _particles(L, model)
     q = p.copy()
     q[:, :3] = np.mod(p[:, :3] + np.asarray(shift) * L / N, L)
-    eps_a = _run(_prepare(tmp_path / "a", model, smoothing, p), ranks)
-    eps_b = _run(_prepare(tmp_path / "b", model, smoothing, q), ranks)
+    vf = model.split("-")[0]
+    eps_a = _run(_prepare(tmp_path / "a", vf, smoothing, p), ranks)
+    eps_b = _run(_prepare(tmp_path / "b", vf, smoothing, q), ranks)
     V = (L / N) ** 3
     solid = math.pi / 6 * np.sum(p[:, 3] ** 3)
     for eps in (eps_a, eps_b):
         assert np.sum(1 - eps) * V == pytest.approx(solid, rel=1e-12)
-    # the particles reach across the faces: cells on both sides of the xmin face hold solid
-    assert (1 - eps_a.reshape(N, N, N)[:, :, 0]).max() > 0
-    assert (1 - eps_a.reshape(N, N, N)[:, :, N - 1]).max() > 0
+    # the particles reach across the faces: cells on both sides of the xmin (zmin) face hold
+    # solid
+    solid_a = (1 - eps_a).reshape(N, N, N)
+    if model == "divided-zfaces":
+        assert solid_a[0].max() > 0 and solid_a[N - 1].max() > 0
+    else:
+        assert solid_a[:, :, 0].max() > 0 and solid_a[:, :, N - 1].max() > 0
     # round-off: the cells' volumes (from their points) and the wrapped positions differ in
     # the last digits from cell to cell (measured 9e-12 relative, bigParticle); with
     # smoothing, the linear solve's tolerance 1e-10 sets the digits

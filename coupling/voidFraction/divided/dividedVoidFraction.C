@@ -1,5 +1,6 @@
 #include "dividedVoidFraction.H"
 #include "addToRunTimeSelectionTable.H"
+#include "processorPolyPatch.H"
 
 namespace Foam
 {
@@ -101,6 +102,22 @@ Foam::label Foam::dividedVoidFraction::visit
 }
 
 
+Foam::label Foam::dividedVoidFraction::acrossProcessorFace
+(
+    const label celli,
+    const label plane
+) const
+{
+    // The planes of a cell are its faces in mesh.cells() order
+    const label facei =
+        mesh_.cells()[celli][plane - locate_.planes().begin(celli)];
+    if (mesh_.isInternalFace(facei)) return -1;
+    const label patchi = mesh_.boundaryMesh().whichPatch(facei);
+    if (!isA<processorPolyPatch>(mesh_.boundaryMesh()[patchi])) return -1;
+    return particleKernel::remote(facei - mesh_.nInternalFaces());
+}
+
+
 Foam::scalar Foam::dividedVoidFraction::addParticle
 (
     const point& p,
@@ -189,15 +206,22 @@ Foam::scalar Foam::dividedVoidFraction::addParticle
             const label next = planes.across(plane);
             if (next < 0 || step == maxSteps)
             {
-                // Beyond the local mesh, or far: the locate model decides
+                // Beyond the local mesh, or far: the locate model decides;
+                // beyond a processor face the part goes to the cell across
+                // it, on the neighbouring rank; beyond the mesh it stays here
                 c = locate_.locate(q, cells_[j], m);
-                if (c < 0) c = celli;   // outside the local mesh: keep it here
+                if (c < 0)
+                {
+                    c = next < 0 ? acrossProcessorFace(cells_[j], plane) : -1;
+                    if (c == -1) c = celli;
+                    m = 0;
+                }
                 break;
             }
             j = visit(next, p, reach);
         }
         margin = min(margin, m);
-        if (c >= 0) kernel.add(c, w);
+        if (c != -1) kernel.add(c, w);     // -1: landed among the reach's cells
     }
     // The parts found among the cells of the reach, each cell once, in
     // the order the parts reached them (the same kernel, entry for entry,

@@ -48,6 +48,10 @@ class dividedVoidFraction
     //- Index in cells_ of celli, its near planes found on first visit
     label visit(const label celli, const point& p, const scalar reach) const;
 
+    //- The kernel code of the cell across celli's plane when that plane is
+    //  a processor face (particleKernel::remote), else -1
+    label acrossProcessorFace(const label celli, const label plane) const;
+
 public:
 
     TypeName("divided");

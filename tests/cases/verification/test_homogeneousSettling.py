@@ -10,9 +10,9 @@ isolated bead's terminal Reynolds number Re_t of 0.5 and 100 (cfddem/homogeneous
   particles' mean velocity is written with 6 significant digits, 5e-6), the linear solvers'
   tolerance (1e-10) and what is left of the transient (asserted separately, TOL_STEADY):
   TOL_DRAG = 1e-4 is 20 times the first. Serial (`divided` kernels) and on 2 ranks cut normal to
-  gravity (`centre`: a `divided` kernel cut by a processor face is folded back into its rank,
-  the known limit in coupling/README.md, which makes eps non-uniform next to the cuts; measured
-  -1.5 % in the slip at phi 0.4, Re_t 100, reported in the case's README, not asserted here);
+  gravity, with `divided` (its parts beyond the processor and processorCyclic faces go to the
+  other rank's cells: folded back, they made eps non-uniform next to the cuts and the slip 1.5 %
+  low) and `centre`;
 - the drive: the mean pressure gradient the uniform fluid force stands for is the mixture's
   weight, (eps rho_f + phi rho_p) g, at steady state (exact, whatever the drag law); one row
   prescribes that gradient instead (`fixed`): the same slip;
@@ -48,6 +48,7 @@ N_PARTICLES = 512
 TABLE = [(f"phi{phi}-{regime}", f"phi{phi}", regime, "divided", 1, "mixtureWeight")
          for regime in ("stokes", "inertial") for phi in (0.1, 0.2, 0.3, 0.4)]
 TABLE += [("phi0.4-inertial-centre-2ranks", "phi0.4", "inertial", "centre", 2, "mixtureWeight"),
+          ("phi0.4-inertial-divided-2ranks", "phi0.4", "inertial", "divided", 2, "mixtureWeight"),
           ("phi0.3-inertial-fixed", "phi0.3", "inertial", "divided", 1, "fixed")]
 RHO_P, RHO_F = 2500.0, 1000.0           # the case's beads and liquid
 
