@@ -18,7 +18,7 @@ isolated bead's terminal Reynolds number Re_t of 0.5 and 100 (cfddem/homogeneous
   prescribes that gradient instead (`fixed`): the same slip;
 - a random suspension (the same 512 beads placed at random, cfddem.homogeneous.random_suspension)
   with the diffusion smoothing over 3 d: within TOL_RANDOM of the force balance, a regression
-  check (marker `regression`: measured -0.31 % and -0.22 %, -0.35 % on 2 ranks; without
+  check (marker `regression`: measured -0.31 % and -0.22 %, -0.22 % on 2 ranks; without
   smoothing the cells' eps scatter 0.63 ... 0.96 and the slip is +2.6 % / -0.75 % off, in the
   case's README);
 - the physics comparison, Richardson-Zaki with Garside & Al-Dibouni's exponent, is printed with
