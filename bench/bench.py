@@ -384,6 +384,214 @@ def chute_walls(work: Path, quick: bool) -> list[dict]:
     return rows
 
 
+# ----------------------------------------------------------------------------
+# the chute's cost levers (the wet chute's pressure solver, the DEM's neighbour skin): the
+# small preset filled once in this invocation, then every variant continued from that one
+# checkpoint by the solver alone, the variants alternated (A B C A B C) so that a load change
+# hits all of them; the rows compare only with each other
+
+CHUTE_DT = 2.5e-5            # the chutes' DEM time step (couplingProperties dem/timeStep)
+
+
+def chute_filled(work: Path, scene: str, t_fill: float) -> Path:
+    """cases/<scene>'s small preset run serially to t_fill (written there with its DEM
+    checkpoint; the stream has reached the outlet by 1 s)."""
+    case = copy_case(scene, work / f"{scene}-fill")
+    preset = case / "presets" / "small"
+    text = re.sub(r"(?m)^(\s*endTime\s+)[^;]*;", rf"\g<1>{t_fill};", preset.read_text())
+    text = re.sub(r"(?m)^(\s*writeInterval\s+)[^;]*;", rf"\g<1>{t_fill};", text, count=1)
+    preset.write_text(text)
+    timed(["./Allrun", "small"], case, "log.Allrun", timeout=1800)
+    return case
+
+
+def chute_continued(filled: Path, dest: Path, t_end: float, edit) -> tuple[Path, dict]:
+    """A copy of the filled chute continued from its checkpoint to t_end by the solver alone
+    (no post-processing, no write); edit(case) makes the variant."""
+    shutil.rmtree(dest, ignore_errors=True)
+    shutil.copytree(filled, dest, symlinks=True)
+    for f in ["log.vansDemFoam", "log.liggghts", "log.liggghts.full", "postProcessing"]:
+        p = dest / f
+        shutil.rmtree(p) if p.is_dir() else p.unlink(missing_ok=True)
+    shutil.rmtree(dest / "dem/out", ignore_errors=True)
+    (dest / "dem/out").mkdir()
+    set_entries(dest / "system/controlDict", {"endTime": t_end, "writeInterval": 100})
+    # a bead that crossed the outlet face in the checkpoint's last step is counted there but
+    # deleted only at the next neighbour-list rebuild, which the restart does not know of:
+    # it then flows out of the fluid mesh (LIGGGHTS loses it at the box, lost ignore)
+    set_entry(dest / "constant/couplingProperties", "ignoreOutsideParticles", "true")
+    edit(dest)
+    res = timed(["vansDemFoam"], dest, "log.vansDemFoam", timeout=900)
+    res["log"] = (dest / "log.vansDemFoam").read_text()
+    return dest, res
+
+
+def chute_length(case: Path) -> float:
+    """The chute's length [m] (the mesh generator's parameters)."""
+    geo = json.loads((case / "dem/mesh/geometry.json").read_text())
+    return float(geo["parameters"]["length"])
+
+
+def chute_profile(case: Path, length: float, bins: int = 8) -> dict:
+    """The beads of the continued run's dumps pooled by z bin: mean count per dump (the
+    hold-up) and mean downstream velocity per bin."""
+    from cfddem.dump import iter_dump
+    edges = np.linspace(0.0, length, bins + 1)
+    n, u, frames = np.zeros(bins), np.zeros(bins), 0
+    for fr in iter_dump(str(case / "dem/out/dump.*.liggghts"), dt=CHUTE_DT):
+        k = np.clip(np.digitize(fr["z"], edges) - 1, 0, bins - 1)
+        n += np.bincount(k, minlength=bins)
+        u += np.bincount(k, weights=fr["vz"], minlength=bins)
+        frames += 1
+    return dict(frames=frames, count=(n / max(frames, 1)).tolist(),
+                u=(u / np.maximum(n, 1)).tolist())
+
+
+def profile_change(p: dict, ref: dict) -> dict:
+    """The largest relative change of the hold-up and of the velocity over the z bins."""
+    c, c0 = np.array(p["count"]), np.array(ref["count"])
+    u, u0 = np.array(p["u"]), np.array(ref["u"])
+    ok = c0 > 10
+    return dict(count=float(np.max(np.abs(c[ok] - c0[ok]) / c0[ok])) if ok.any() else 0.0,
+                u=float(np.max(np.abs(u[ok] - u0[ok]) / np.abs(u0[ok]))) if ok.any() else 0.0)
+
+
+def outflow_rate(case: Path, t0: float, t1: float) -> float:
+    """Solid mass rate out of the chute [kg/s] over the continued run: the outlet fix's
+    cumulative mass (thermo column f_out[1]) at its first and last thermo line."""
+    rows = [line.split() for line in (case / "log.liggghts").read_text().splitlines()]
+    rows = [r for r in rows if len(r) == 4 and r[0].isdigit()]
+    if len(rows) < 2:
+        return float("nan")
+    (s0, m0), (s1, m1) = [(int(r[0]), float(r[2])) for r in (rows[0], rows[-1])]
+    return (m1 - m0) / ((s1 - s0) * CHUTE_DT) if s1 > s0 else float("nan")
+
+
+# the wet chute's pressure solve: PCG/DIC at the case's tolerance (the baseline), GAMG at the
+# same tolerance, and a looser absolute tolerance on each (relTol 0 throughout)
+P_SOLVERS = [
+    ("PCG DIC", "solver PCG; preconditioner DIC;"),
+    ("GAMG GaussSeidel", "solver GAMG; smoother GaussSeidel;"),
+    ("GAMG DICGaussSeidel", "solver GAMG; smoother DICGaussSeidel;"),
+]
+P_TOLERANCES = (1e-10, 1e-8)
+PRESSURE_FILL, PRESSURE_END = 1.0, 1.15
+
+
+def _set_p_solver(case: Path, body: str, tol: float) -> None:
+    f = case / "system/fvSolution"
+    text = f.read_text()
+    new, n = re.subn(r'("p\|pFinal"\s*\{)[^}]*\}',
+                     rf"\g<1> {body} tolerance {tol:g}; relTol 0; }}", text)
+    if n != 1:
+        raise RunError(f"{f}: no \"p|pFinal\" solver block to replace")
+    f.write_text(new)
+
+
+def chute_pressure(work: Path, quick: bool) -> list[dict]:
+    """cases/chuteSlurry's small preset, serial, filled to 1 s, then 0.15 s (150 fluid steps)
+    per variant of the pressure solver, each variant twice, alternated: the fluid stage time
+    (rank 0's timing summary), the iterations per p solve, the continuity error and the
+    result against the first baseline run (the hold-up and u along z, the outflow)."""
+    t_fill, t_end = (0.2, 0.25) if quick else (PRESSURE_FILL, PRESSURE_END)
+    filled = chute_filled(work, "chuteSlurry", t_fill)
+    length = chute_length(filled)
+    variants = [(f"{name}, tol {tol:g}", body, tol) for tol in P_TOLERANCES
+                for name, body in P_SOLVERS]
+    if quick:
+        variants = variants[:2]
+    rows = []
+    for rep in range(1 if quick else 2):
+        for label, body, tol in variants:
+            case, res = chute_continued(
+                filled, work / f"pressure-{len(rows)}", t_end,
+                lambda c, b=body, t=tol: _set_p_solver(c, b, t))
+            log = res["log"]
+            iters = [int(x) for x in re.findall(r"Solving for p,.*No Iterations (\d+)", log)]
+            cont = [abs(float(x)) for x in
+                    re.findall(r"continuity errors : sum local = " + _NUM, log)]
+            ts = timing_summary(case)
+            steps = diagnostics.table(case)
+            rows.append(dict(
+                variant=label, rep=rep + 1, t_fill=t_fill, t_end=t_end,
+                fluid_s=ts["fluid solve"], loop_s=ts["loop"], dem_s=ts["DEM"],
+                p_solves=len(iters), iterations=float(np.mean(iters)) if iters else 0.0,
+                continuity=float(np.max(cont)) if cont else float("nan"),
+                volume_error=float(np.max(np.abs(steps["volumeError"]))),
+                momentum_error=float(np.max(np.abs(steps["momentumError"]))),
+                particles=int(steps["particles"][-1]), wall=res["wall"], cpu=res["cpu"],
+                outflow=outflow_rate(case, t_fill, t_end), profile=chute_profile(case, length)))
+            shutil.rmtree(case / "dem/out", ignore_errors=True)
+    ref = rows[0]
+    for r in rows:
+        r.update(baseline=ref["variant"], change=profile_change(r["profile"], ref["profile"]))
+    return rows
+
+
+# the DEM's neighbour skin (dem.variables neighborSkin, in d_p)
+SKINS = (0.3, 0.2, 0.5, 0.8)      # the current value first: the reference of the result
+SKIN_FILL, SKIN_END = 1.0, 1.4
+SKIN_REPS = 3                # the skins' differences are ~10 %, as large as the load's drift
+SKIN_STATS_EVERY = 2000      # DEM steps between the neighbour-list statistics
+
+# read every SKIN_STATS_EVERY steps (libcoupling's periodic input): a zero-step run without
+# LIGGGHTS's set-up prints the neighbour-list builds since the last set-up (which libcoupling
+# makes right after it), so the prints after the marker sum to the run's builds up to the
+# last marker (the set-up itself adds one build per SKIN_STATS_EVERY steps, in every variant)
+SKIN_STATS = 'print "bench neighbour statistics at step $(step)"\nrun 0 pre no post yes\n'
+
+
+def _skin_variant(case: Path, skin: float) -> None:
+    set_entry(case / "constant/couplingProperties", "dem/variables/neighborSkin", skin)
+    shared = ROOT / "cases/chuteShared"
+    (case / "dem/neighbourStats.liggghts").write_text(SKIN_STATS)
+    text = (shared / "in.liggghts").read_text().replace("${inputDir}", str(shared))
+    text += (f"\nvariable        periodicEvery equal {SKIN_STATS_EVERY}\n"
+             f"variable        periodicInput string {case / 'dem/neighbourStats.liggghts'}\n")
+    (case / "dem/in.bench.liggghts").write_text(text)
+    cp = case / "constant/couplingProperties"
+    cp.write_text(re.sub(r'input\s+"[^"]*";', 'input "dem/in.bench.liggghts";', cp.read_text()))
+
+
+def chute_skin(work: Path, quick: bool) -> list[dict]:
+    """cases/chuteDry's small preset, serial, filled to 1 s (the stream through the
+    contraction and out), then 0.4 s (16,000 DEM steps) per neighbour skin, each SKIN_REPS
+    times, alternated: the DEM stage time, the neighbour-list builds and dangerous builds (LIGGGHTS's
+    own counts), and the result against the first run of the current skin."""
+    t_fill, t_end = (0.2, 0.25) if quick else (SKIN_FILL, SKIN_END)
+    filled = chute_filled(work, "chuteDry", t_fill)
+    length = chute_length(filled)
+    rows = []
+    for rep in range(1 if quick else SKIN_REPS):
+        for skin in (SKINS[::2] if quick else SKINS):
+            case, res = chute_continued(filled, work / f"skin-{len(rows)}", t_end,
+                                        lambda c, s=skin: _skin_variant(c, s))
+            start = round(t_fill / CHUTE_DT)
+            stats = re.findall(r"bench neighbour statistics at step (\d+)\n(?:.*\n)*?"
+                               r"Neighbor list builds = (\d+)\nDangerous builds = (\d+)",
+                               (case / "log.liggghts").read_text())
+            stats = [(int(s), int(b), int(d)) for s, b, d in stats if int(s) > start]
+            if not stats:
+                raise RunError(f"{case}/log.liggghts: no neighbour statistics after step {start}")
+            counted = stats[-1][0] - start
+            builds, danger = [s[1] for s in stats], [s[2] for s in stats]
+            ts = timing_summary(case)
+            steps = diagnostics.table(case)
+            nsteps = round((t_end - t_fill) / CHUTE_DT)
+            rows.append(dict(
+                variant=f"skin {skin:g} d_p", skin=skin, rep=rep + 1, t_fill=t_fill,
+                t_end=t_end, dem_s=ts["DEM"], loop_s=ts["loop"], steps=nsteps,
+                counted_steps=counted, builds=sum(builds), dangerous=sum(danger),
+                steps_per_build=counted / max(sum(builds), 1),
+                particles=int(steps["particles"][-1]), wall=res["wall"], cpu=res["cpu"],
+                outflow=outflow_rate(case, t_fill, t_end), profile=chute_profile(case, length)))
+            shutil.rmtree(case / "dem/out", ignore_errors=True)
+    ref = rows[0]
+    for r in rows:
+        r.update(baseline=ref["variant"], change=profile_change(r["profile"], ref["profile"]))
+    return rows
+
+
 def model_levels(work: Path, quick: bool) -> list[dict]:
     """The chute's model hierarchy on the dry Fig. 4 set-up, timed in this invocation: the
     inviscid theory and the shallow model with the friction calibrated in
@@ -760,6 +968,8 @@ def main(argv=None) -> int:
                          for n in (1, 2)] for k in range(1 if q else 3)]
 
     R["elapsed"] = time.perf_counter() - t_start
+    if not q:
+        keep_update_only(R, out / "results/results.json")
     stamp("report")
     (out / "results/results.json").write_text(json.dumps(R, indent=1, default=str))
     report.write(R, out)
@@ -771,7 +981,22 @@ def main(argv=None) -> int:
 
 # stages whose rows compare only with each other or with committed runs, not with the other
 # stages' timings: one of them may be re-run alone without breaking "ratios within one invocation"
-UPDATABLE = {"model_levels": model_levels, "smoothing": smoothing_sweep}
+UPDATABLE = {"model_levels": model_levels, "smoothing": smoothing_sweep,
+             "chute_pressure": chute_pressure, "chute_skin": chute_skin}
+
+
+# of those, the ones the full run does not run (a chute filled and continued per variant)
+UPDATE_ONLY = ("chute_pressure", "chute_skin")
+
+
+def keep_update_only(R: dict, stored: Path) -> None:
+    """Into a full run's results: the stored rows of the stages run only by --update (minutes
+    each, beyond the full run's half hour) with the date and commit of their own run."""
+    old = json.loads(stored.read_text()) if stored.is_file() else {}
+    for stage in UPDATE_ONLY:
+        if stage in old and stage in old.get("updated", {}):
+            R[stage] = old[stage]
+            R.setdefault("updated", {})[stage] = old["updated"][stage]
 
 
 def update(stage: str, out: Path, work: Path, keep: bool) -> int:

@@ -17,7 +17,7 @@ class RunError(RuntimeError):
 
 def timed(cmd: list[str], cwd: Path, log: str, env: dict[str, str], timeout: float = 900,
           marker: str | None = None) -> dict:
-    """Run cmd with env, output to cwd/log. Returns wall [s], rss [bytes] and, with a
+    """Run cmd with env, output to cwd/log. Returns wall [s], cpu [s], rss [bytes] and, with a
     marker, "after": the wall time from the moment the marker appeared in the log to the
     end (OpenFOAM flushes at each endl). Raises RunError on failure or timeout."""
     t_mark = None
@@ -45,4 +45,7 @@ def timed(cmd: list[str], cwd: Path, log: str, env: dict[str, str], timeout: flo
                        + (f", killed after the {timeout:.0f} s limit" if wall > timeout else "")
                        + f"):\n{tail}")
     after = t0 + wall - t_mark if t_mark is not None else float("nan")
-    return {"wall": wall, "rss": ru.ru_maxrss * 1024, "after": after}
+    # cpu: the process's own user + system time (its waited-for children's too), which a
+    # loaded machine changes far less than the wall time
+    return {"wall": wall, "rss": ru.ru_maxrss * 1024, "after": after,
+            "cpu": ru.ru_utime + ru.ru_stime}

@@ -327,6 +327,7 @@ def write(R: dict, out: Path) -> None:
                         for r in cw]) + "\n")
         if R.get("chute_walls_note"):
             L.append(f"({R['chute_walls_note']}.)\n")
+    L.extend(chute_levers(R))
     L.append(f"Targets (issue 9): coupling stages ≤ 5 % of the wall time at the recommended interval "
              f"(packed bed: {pct(ref['timing']['coupling'] / ref['timing']['loop'])} at spc "
              f"{ref['spc']}"
@@ -546,3 +547,79 @@ def write(R: dict, out: Path) -> None:
         L.append("## Runs that failed\n")
         L.append(table(["run", "reason"], [[k, relative(v)] for k, v in R["failures"]]) + "\n")
     (out / "RESULTS.md").write_text("\n".join(L))
+
+
+def _by_variant(rows: list) -> dict:
+    out: dict = {}
+    for r in rows:
+        out.setdefault(r["variant"], []).append(r)
+    return out
+
+
+def _ratios(rows: list, variant: str, key: str) -> str:
+    """variant / the first variant of the same repetition, per repetition."""
+    base = rows[0]["variant"]
+    ref = {r["rep"]: r.get(key) for r in rows if r["variant"] == base}
+    return " / ".join(f"{r[key] / ref[r['rep']]:.2f}" for r in rows
+                      if r["variant"] == variant and ref.get(r["rep"]) and r.get(key))
+
+
+def chute_levers(R: dict) -> list:
+    """The chute's cost levers: the wet chute's pressure solver and the DEM's neighbour skin,
+    each variant continued from one checkpoint of this stage's run."""
+    L = []
+    cp = R.get("chute_pressure")
+    if cp:
+        r0 = cp[0]
+        L.append(f"**The wet chute's pressure solve** (cases/chuteSlurry, preset `small`, serial, "
+                 f"filled to {g(r0['t_fill'])} s in this stage's run, then each variant continued "
+                 f"from that checkpoint to {g(r0['t_end'])} s, the variants alternated, each "
+                 f"{max(r['rep'] for r in cp)}×; relTol 0 throughout). Fluid = the fluid-solve "
+                 "stage of the timing summary (U and p), wall time; process CPU = the solver "
+                 "process's user + system time (the whole run, DEM included: less moved by the "
+                 "load than wall times); × = against the first row in the same "
+                 "repetition; continuity = the largest 'sum local' of the log; the result "
+                 "against the first run: outflow (kg/s), the largest relative change over z of "
+                 "the hold-up and of the beads' mean u (dumps every 0.025 s; the first row's "
+                 "own repeat shows the run-to-run scatter, 0 when the run is deterministic):\n")
+        trows = []
+        for v, rr in _by_variant(cp).items():
+            trows.append([v, " / ".join(g(r["fluid_s"]) for r in rr), _ratios(cp, v, "fluid_s"),
+                          " / ".join(g(r["loop_s"]) for r in rr),
+                          " / ".join(g(r.get("cpu")) for r in rr), _ratios(cp, v, "cpu"),
+                          g(rr[0]["iterations"]), g(max(r["continuity"] for r in rr)),
+                          g(max(r["volume_error"] for r in rr)),
+                          g(max(r["momentum_error"] for r in rr)),
+                          " / ".join(g(r["outflow"], 4) for r in rr),
+                          " / ".join(g(r["change"]["count"], 2) for r in rr),
+                          " / ".join(g(r["change"]["u"], 2) for r in rr)])
+        L.append(table(["p solver", "fluid [s]", "× fluid", "loop [s]", "process CPU [s]", "× CPU",
+                        "iterations per p solve",
+                        "continuity", "volume error", "momentum error", "outflow [kg/s]",
+                        "Δ hold-up", "Δ u"], trows) + "\n")
+    cs = R.get("chute_skin")
+    if cs:
+        r0 = cs[0]
+        L.append(f"**The DEM's neighbour skin** (cases/chuteDry, preset `small`, serial, "
+                 f"dem.variables `neighborSkin` in d_p; filled to {g(r0['t_fill'])} s in this "
+                 f"stage's run, then each skin continued from that checkpoint to "
+                 f"{g(r0['t_end'])} s, {r0['steps']:,} DEM steps, the skins alternated, each "
+                 f"{max(r['rep'] for r in cs)}×). DEM = the DEM stage of the timing summary (wall); "
+                 "process CPU = the solver process's user + system time; "
+                 "× = against the first row in the same repetition; builds and dangerous builds "
+                 "are LIGGGHTS's counts over the first counted steps (printed every "
+                 "few thousand steps by a zero-step run, whose set-up adds one build each); the "
+                 "result against the first run as in the table above:\n")
+        trows = []
+        for v, rr in _by_variant(cs).items():
+            trows.append([v, " / ".join(g(r["dem_s"]) for r in rr), _ratios(cs, v, "dem_s"),
+                          " / ".join(g(r.get("cpu")) for r in rr), _ratios(cs, v, "cpu"),
+                          f"{rr[0]['builds']:,} in {rr[0]['counted_steps']:,}",
+                          g(rr[0]["steps_per_build"]), str(max(r["dangerous"] for r in rr)),
+                          " / ".join(g(r["outflow"], 4) for r in rr),
+                          " / ".join(g(r["change"]["count"], 2) for r in rr),
+                          " / ".join(g(r["change"]["u"], 2) for r in rr)])
+        L.append(table(["skin", "DEM [s]", "× DEM", "process CPU [s]", "× CPU",
+                        "builds in steps", "steps per build",
+                        "dangerous builds", "outflow [kg/s]", "Δ hold-up", "Δ u"], trows) + "\n")
+    return L
