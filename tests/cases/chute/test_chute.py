@@ -12,6 +12,7 @@ from pathlib import Path
 
 import numpy as np
 import pytest
+from foamlib import FoamFile
 
 from cfddem.dump import iter_dump
 from cfddem.foamcase import copy_case, run
@@ -113,9 +114,16 @@ def test_no_bead_leaves_through_a_wall(chute_run):
     total = [int(m) for m in re.findall(r"a total of (\d+) particle templates", log)][-1]
     thermo = re.findall(r"^\s+(\d+)\s+(\d+)\s+([-+0-9.eE]+)\s+(\d+)\s*$", log, re.M)
     step, atoms, _, removed = (int(float(v)) for v in thermo[-1])
-    # massflow/mesh counts a bead when it crosses and deletes it one step later: beads that
-    # crossed in the very last step are counted both ways
-    assert 0 <= atoms + removed - total <= 2, f"{name}: {total - atoms - removed} beads lost"
+    # massflow/mesh counts a bead when it crosses the outlet face and deletes it at the next
+    # neighbour-list rebuild: the beads past the face in the last dump (written at the last
+    # step) are counted both ways, and no others
+    gap = FoamFile(case / "constant/couplingProperties")["dem"]["variables"]["outletGap"]
+    face = par["length"] - float(gap) * par["d_p"]
+    last = frames[-1]
+    assert round(last.time / DT) == step, "the last dump is not at the last thermo step"
+    pending = int(np.sum(_cols(last)["z"] >= face)) if len(last.data) else 0
+    assert atoms + removed - total == pending, \
+        f"{name}: {total + pending - atoms - removed} beads lost ({pending} awaiting deletion)"
 
 
 def test_steady_state_detected(chute_run):
