@@ -529,7 +529,7 @@ def chute_pressure(work: Path, quick: bool) -> list[dict]:
 
 
 # the DEM's neighbour skin (dem.variables neighborSkin, in d_p)
-SKINS = (0.3, 0.2, 0.5, 0.8)      # the current value first: the reference of the result
+SKINS = (0.3, 0.2, 0.5, 0.8)      # the earlier default first: the reference of the result
 SKIN_FILL, SKIN_END = 1.0, 1.4
 SKIN_REPS = 3                # the skins' differences are ~10 %, as large as the load's drift
 SKIN_STATS_EVERY = 2000      # DEM steps between the neighbour-list statistics

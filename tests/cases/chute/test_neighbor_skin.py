@@ -33,7 +33,7 @@ def neighbor_command(case) -> str:
     return found[-1]
 
 
-@pytest.mark.parametrize("skin", [0.5, None], ids=["set", "default"])
+@pytest.mark.parametrize("skin", [0.8, None], ids=["set", "default"])
 def test_the_skin_reaches_liggghts_in_metres(tmp_path, skin):
     case = chute(tmp_path, f"neighborSkin {skin};" if skin is not None else "")
     if skin is None:    # a case without the entry gets the input's default, 0.3 d_p
