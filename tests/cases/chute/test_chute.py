@@ -172,3 +172,22 @@ def test_flow_thickens_and_froude_falls_along_the_contraction(chute_run):
     assert z[k_peak] < L - 0.03, "no fall of Fr inside the chute"
     assert fr_after < 0.9 * fr_peak
     assert h1 > 1.1 * h0
+
+
+def test_a_continued_run_goes_on_past_its_checkpoint(chute_run):
+    """A second ./Allrun continues from the end checkpoint (beads are leaving through the
+    outlet then): the beads past the outlet plane in the checkpoint are deleted on restart.
+    They were counted out, but massflow/mesh deletes at the next neighbour-list rebuild, which
+    the restart forgets; left, they crossed the fluid mesh's end and stopped the coupled run
+    ('lies outside the fluid mesh') within a few steps. Runs last: it extends the case."""
+    name, case, geo, inflow, frames = chute_run
+    preset = case / "presets/test"
+    t_end = float(re.search(r"endTime\s+([^;]+);", preset.read_text()).group(1))
+    preset.write_text(re.sub(r"endTime\s+[^;]+;", f"endTime {t_end + 0.02:g};",
+                             preset.read_text()))
+    proc = run(["./Allrun", "test", "parallel"], cwd=case, timeout=600, check=False)
+    text = proc.stdout + proc.stderr
+    assert proc.returncode == 0, text[-3000:]
+    assert f"continuing the 'test' run from time {t_end:g}" in text
+    assert "outside the fluid mesh" not in (case / "log.vansDemFoam").read_text()
+    assert (case / f"{t_end + 0.02:g}").is_dir(), "the continuation did not reach its end time"
