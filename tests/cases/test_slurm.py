@@ -24,8 +24,9 @@ pytestmark = pytest.mark.slow
 
 TINY_END = 0.1      # s: the small preset's chute to 0.1 s (about 40 s on 2 ranks)
 # s: long enough that the run cannot end before the signal (30-90 s after the start) on a fast,
-# idle machine (0.8 s took 42 s of solver at load 5: the signal came after the end)
-CUT_END = 3.2
+# idle machine (with the neighbour skin of 0.5 d_p, 3.2 s took 64 s on the quiet machine: the
+# signal came after the end)
+CUT_END = 8.0
 
 
 @pytest.fixture(scope="module")
