@@ -519,9 +519,19 @@ def chute_pressure(work: Path, quick: bool) -> list[dict]:
                 continuity=float(np.max(cont)) if cont else float("nan"),
                 volume_error=float(np.max(np.abs(steps["volumeError"]))),
                 momentum_error=float(np.max(np.abs(steps["momentumError"]))),
-                particles=int(steps["particles"][-1]), wall=res["wall"], cpu=res["cpu"],
-                outflow=outflow_rate(case, t_fill, t_end), profile=chute_profile(case, length)))
+                **_continued_result(case, res, steps, t_fill, t_end, length)))
             shutil.rmtree(case / "dem/out", ignore_errors=True)
+    return _against_first(rows)
+
+
+def _continued_result(case: Path, res: dict, steps, t_fill, t_end, length) -> dict:
+    """What every continued chute variant reports beside its own columns."""
+    return dict(particles=int(steps["particles"][-1]), wall=res["wall"], cpu=res["cpu"],
+                outflow=outflow_rate(case, t_fill, t_end), profile=chute_profile(case, length))
+
+
+def _against_first(rows: list[dict]) -> list[dict]:
+    """Each variant's result against the first run's (the reference)."""
     ref = rows[0]
     for r in rows:
         r.update(baseline=ref["variant"], change=profile_change(r["profile"], ref["profile"]))
@@ -583,13 +593,9 @@ def chute_skin(work: Path, quick: bool) -> list[dict]:
                 t_end=t_end, dem_s=ts["DEM"], loop_s=ts["loop"], steps=nsteps,
                 counted_steps=counted, builds=sum(builds), dangerous=sum(danger),
                 steps_per_build=counted / max(sum(builds), 1),
-                particles=int(steps["particles"][-1]), wall=res["wall"], cpu=res["cpu"],
-                outflow=outflow_rate(case, t_fill, t_end), profile=chute_profile(case, length)))
+                **_continued_result(case, res, steps, t_fill, t_end, length)))
             shutil.rmtree(case / "dem/out", ignore_errors=True)
-    ref = rows[0]
-    for r in rows:
-        r.update(baseline=ref["variant"], change=profile_change(r["profile"], ref["profile"]))
-    return rows
+    return _against_first(rows)
 
 
 def model_levels(work: Path, quick: bool) -> list[dict]:
