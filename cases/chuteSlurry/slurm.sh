@@ -18,6 +18,11 @@
 #SBATCH --signal=B:USR1@600
 #SBATCH --output=%x-%j.out
 
+# a signal can come before the functions below are read (a time limit shorter than the
+# --signal lead sends USR1 at the start): note it at once, slurmRunStoppable acts on it
+trap '_slurmEarlyStop=USR1' USR1
+trap '_slurmEarlyStop=${_slurmEarlyStop:-TERM}' TERM
+
 # this script's folder, not the one sbatch was called in (SLURM runs a copy of the script
 # from its spool folder: the submitted path is in the job's record)
 self=$0

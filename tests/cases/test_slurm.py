@@ -113,12 +113,14 @@ def test_chute_slurry_job(cluster, tmp_path):
 
 def test_wrong_task_count_is_named(cluster, tmp_path):
     """--ntasks that is not the preset's decomposition: the job fails at once, naming the
-    preset file and the count to ask for (from any folder)."""
+    preset file and the count to ask for (from any folder). Its 2-minute limit is shorter than
+    the script's 10-minute --signal lead, so SLURM sends USR1 at the start: the script must
+    survive it (the job once died of it, WTERMSIG 10, with an empty output file)."""
     job = cluster.sbatch(["--ntasks=1", "--time=2", str(PROJECT / "cases/chuteDry/slurm.sh"),
                           "small", "--run-dir", str(tmp_path / "run")], tmp_path, project_env())
     rec = cluster.wait(job, timeout=120)
-    assert rec["JobState"] == "FAILED"
     out = (tmp_path / f"chuteDry-{job}.out").read_text()
+    assert rec["JobState"] == "FAILED" and rec["ExitCode"] == "1:0", (rec, out)
     assert re.search(r"the job has 1 tasks, but \S+/cases/chuteDry/presets/small decomposes "
                      r"into 2 subdomains: sbatch --ntasks=2", out), out
     assert not (tmp_path / "run").exists()
