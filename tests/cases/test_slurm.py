@@ -8,6 +8,7 @@ The daemons are stopped at the end, whatever happened."""
 from __future__ import annotations
 
 import json
+import math
 import os
 import re
 import shutil
@@ -152,8 +153,10 @@ def test_time_limit_checkpoint_and_continuation(cluster, dry_job, tmp_path):
     """A chute job with a 3-minute limit and the signal 90 s before it (SLURM sends it up to
     60 s earlier: 30-90 s after the start), on a run that takes longer: the solver writes a
     checkpoint at the signal and stops cleanly, the job resubmits itself with the same limit,
-    and the continuation finishes the run from that checkpoint (its limit is raised by the test
-    once checked, so that the test ends after two jobs at any machine load). Submitted from a
+    and the continuation finishes the run from that checkpoint. The test holds the continuation
+    until the first job has ended, then sets the preset's end time (the continuation applies it
+    again) to 0.3-0.4 s past the checkpoint and raises the limit, so that the test ends after
+    two jobs at any machine load without simulating the rest of the cut run. Submitted from a
     copy of the case whose folder holds a finished run of another preset (the tiny job's),
     which must neither stop the job nor be touched; the run folder is the default one,
     $CFDDEM_RUNS/chuteDry-cut."""
@@ -171,26 +174,34 @@ def test_time_limit_checkpoint_and_continuation(cluster, dry_job, tmp_path):
     second = _continuation(cluster, run, first, timeout=300)
     assert second is not None, "the time limit did not cut the run:\n" + _log(run, first)[-3000:]
     assert cluster.job(second)["TimeLimit"] == "00:03:00"            # the same limit
-    subprocess.run(["scontrol", "update", f"JobId={second}", "TimeLimit=15"],
-                   env=cluster.env(), check=True, timeout=30)
+    scontrol = ["scontrol", "--quiet"]
+    subprocess.run([*scontrol, "hold", str(second)], env=cluster.env(), check=True, timeout=30)
     rec1 = cluster.wait(first, timeout=300)
-    rec2 = cluster.wait(second, timeout=1200)
-    wall = time.monotonic() - t0
-    log1, log2 = _log(run, first), _log(run, second)
-    print(f"cut run to {CUT_END} s: job {first} {rec1['JobState']} after {rec1['RunTime']}, "
-          f"job {second} {rec2['JobState']} after {rec2['RunTime']}; {wall:.0f} s in all")
-    assert rec1["JobState"] == "COMPLETED" and rec2["JobState"] == "COMPLETED"
+    log1 = _log(run, first)
+    assert rec1["JobState"] == "COMPLETED", rec1
     assert "the time limit is near (USR1)" in log1
     m = re.search(r"stopped at t = (\S+) before the end time", log1)
     assert m, f"job {first} did not stop cleanly:\n{log1[-3000:]}"
     stopped = float(m.group(1))
-    print(f"stopped at t = {stopped:g} s of {CUT_END:g}")
     assert 0 < stopped < CUT_END
     assert (run / f"dem/restart/{stopped:g}.complete").is_file()     # the checkpoint at the signal
+    end = round((math.ceil(stopped / 0.1) + 3) * 0.1, 6)              # on the 0.1 s writes
+    preset.write_text(re.sub(r"endTime\s+[^;]+;", f"endTime {end:g};", preset.read_text()))
+    subprocess.run([*scontrol, "update", f"JobId={second}", "TimeLimit=15"],
+                   env=cluster.env(), check=True, timeout=30)
+    subprocess.run([*scontrol, "release", str(second)], env=cluster.env(), check=True,
+                   timeout=30)
+    rec2 = cluster.wait(second, timeout=600)
+    wall = time.monotonic() - t0
+    log2 = _log(run, second)
+    print(f"cut run to {CUT_END} s: job {first} {rec1['JobState']} after {rec1['RunTime']}, "
+          f"stopped at t = {stopped:g} s; job {second} to {end:g} s {rec2['JobState']} after "
+          f"{rec2['RunTime']}; {wall:.0f} s in all")
+    assert rec2["JobState"] == "COMPLETED", (rec2, log2[-3000:])
     assert f"job {second} segment 2" in log2
     assert f"continuing the 'cut' run from time {stopped:g}" in log2, log2[:3000]
     assert "the run is complete" in log2
-    assert (run / f"{CUT_END:g}").is_dir() and (run / "post/profiles.csv").is_file()
+    assert (run / f"{end:g}").is_dir() and (run / "post/profiles.csv").is_file()
     solver = (run / "log.vansDemFoam").read_text(errors="replace")
     assert solver.count("USER REQUESTED ABORT") == 1
     assert not (run / "stop").exists()
