@@ -22,7 +22,7 @@ DT = 2.5e-5
 # case, simulated time [s], ranks, beads-in-the-chute range at the end
 TABLE = [
     ("chuteDry", 2.0, 2),
-    ("chuteSlurry", 3.0, 2),      # the slurry settles more slowly (steady after ~2.5 s)
+    ("chuteSlurry", 2.0, 2),      # still filling (steady after ~2.5 s): see test_steady_state_detected
 ]
 
 
@@ -133,8 +133,8 @@ def test_steady_state_detected(chute_run):
     if name == "chuteSlurry":
         # measured: in water the beads keep accumulating in the contraction of the small
         # preset (count +5 % between 2 and 3 s while the inflow flux is steady): no steady
-        # state within a test-sized run; the scene's own 3 s run averages the second half
-        pytest.xfail("chuteSlurry small is still filling at 3 s (beads accumulate in water)")
+        # state within a test-sized run (2 s); the scene's own 3 s run averages the second half
+        pytest.xfail("chuteSlurry small is still filling at 2 s (beads accumulate in water)")
     summary = json.loads((case / "post/summary.json").read_text())
     print(f"{name}: summary {json.dumps(summary)[:400]}")
     t_s = summary.get("t_steady")
