@@ -4,7 +4,9 @@
 package, the force-model tables, bad input, and one coupled smoke run: everything under QUICK
 except what SLOW names. ``slow``: the tests of those folders that take seconds each (the shallow
 model's runs, the longest post-processing runs, every installed script started once); the full
-suite runs them.
+suite runs them. ``long`` (``./Alltest --long``, or ``-m long`` for those alone): the scene runs
+of a minute or more each that keep the full suite over its 30 minutes on 2 cores (the chute in
+water, the coupled clogging rows, the bench's own end-to-end runs); not run without --long.
 """
 from __future__ import annotations
 
@@ -37,6 +39,24 @@ SLOW = (
     "cfddem/test_packaging.py::test_installed_script_answers_help",
 )
 
+#: measured on the quiet machine, each over a minute: run with --long (before a change to the
+#: physics they cover, and at a release), not by ./Alltest alone
+LONG = (
+    *(f"cases/chute/test_chute.py::{name}[chuteSlurry]" for name in (
+        "test_inflow_rate_matches_requested_flux", "test_no_bead_leaves_through_a_wall",
+        "test_steady_state_detected", "test_flow_thickens_and_froude_falls_along_the_contraction",
+        "test_a_continued_run_goes_on_past_its_checkpoint")),
+    "cases/bridging/test_bridging.py::test_wide_never_narrow_always[coupled-1.5-True]",
+    "cases/bridging/test_bridging.py::test_wide_never_narrow_always[coupled-8-False]",
+    "bench/test_bench_quick.py",
+    "bench/test_soak.py::test_a_stopped_rank_is_caught_with_its_stacks",
+)
+
+
+def pytest_addoption(parser: pytest.Parser) -> None:
+    parser.addoption("--long", action="store_true",
+                     help="also run the long tests (tests/conftest.py LONG: a minute or more each)")
+
 
 def _id(item: pytest.Item) -> str:
     """The item's id relative to tests/: 'cfddem/test_x.py::test_y[param]'."""
@@ -58,7 +78,7 @@ def _matches(test_id: str, pattern: str) -> bool:
 def pytest_collection_modifyitems(config: pytest.Config, items: list[pytest.Item]) -> None:
     ids = [_id(item) for item in items]
     collected = {i.partition("::")[0] for i in ids}
-    for pattern in SLOW + QUICK:
+    for pattern in SLOW + QUICK + LONG:
         module = pattern.partition("::")[0]
         if module in collected and not any(_matches(i, pattern) for i in ids):
             raise pytest.UsageError(f"tests/conftest.py: '{pattern}' names no test of {module}")
@@ -67,3 +87,11 @@ def pytest_collection_modifyitems(config: pytest.Config, items: list[pytest.Item
             item.add_marker(pytest.mark.slow)
         elif any(_matches(test_id, p) for p in QUICK):
             item.add_marker(pytest.mark.quick)
+        if any(_matches(test_id, p) for p in LONG):
+            item.add_marker(pytest.mark.long)
+    if config.getoption("--long") or "long" in (config.getoption("markexpr") or ""):
+        return
+    left = [item for item in items if item.get_closest_marker("long")]
+    if left:
+        config.hook.pytest_deselected(items=left)
+        items[:] = [item for item in items if not item.get_closest_marker("long")]
