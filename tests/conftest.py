@@ -10,13 +10,15 @@ water, the coupled clogging rows, the bench's own end-to-end runs); not run with
 """
 from __future__ import annotations
 
+import re
 from pathlib import Path
 
 import pytest
 
 TESTS = Path(__file__).resolve().parent
 
-#: a folder (ending in /), a module, or one test (module::name, parameters included or not)
+#: a folder (ending in /), a module, one test (module::name, parameters included or not), or
+#: every test of a module with one parameter id (module::*[id])
 QUICK = (
     "cfddem/",      # the package, its geometries (cfddem/meshes/) among it
     "coupling/forceModels/test_force_tables.py",
@@ -42,10 +44,7 @@ SLOW = (
 #: measured on the quiet machine, each over a minute: run with --long (before a change to the
 #: physics they cover, and at a release), not by ./Alltest alone
 LONG = (
-    *(f"cases/chute/test_chute.py::{name}[chuteSlurry]" for name in (
-        "test_inflow_rate_matches_requested_flux", "test_no_bead_leaves_through_a_wall",
-        "test_steady_state_detected", "test_flow_thickens_and_froude_falls_along_the_contraction",
-        "test_a_continued_run_goes_on_past_its_checkpoint")),
+    "cases/chute/test_chute.py::*[chuteSlurry]",
     "cases/bridging/test_bridging.py::test_wide_never_narrow_always[coupled-1.5-True]",
     "cases/bridging/test_bridging.py::test_wide_never_narrow_always[coupled-8-False]",
     "bench/test_bench_quick.py",
@@ -70,6 +69,9 @@ def _matches(test_id: str, pattern: str) -> bool:
     module, _, rest = test_id.partition("::")
     if "::" not in pattern:
         return module == pattern
+    pmodule, _, name = pattern.partition("::")
+    if name.startswith("*["):
+        return module == pmodule and test_id.endswith(name[1:])
     if "[" in pattern:
         return test_id == pattern
     return test_id == pattern or test_id.startswith(pattern + "[")
@@ -89,7 +91,7 @@ def pytest_collection_modifyitems(config: pytest.Config, items: list[pytest.Item
             item.add_marker(pytest.mark.quick)
         if any(_matches(test_id, p) for p in LONG):
             item.add_marker(pytest.mark.long)
-    if config.getoption("--long") or "long" in (config.getoption("markexpr") or ""):
+    if config.getoption("--long") or re.search(r"\blong\b", config.getoption("markexpr") or ""):
         return
     left = [item for item in items if item.get_closest_marker("long")]
     if left:

@@ -142,6 +142,10 @@ PartitionName=test Nodes=ALL Default=YES MaxTime=INFINITE State=UP OverSubscribe
                              capture_output=True, text=True, timeout=30).stdout
         return dict(re.findall(r"(\w[\w:/]*)=(\S*)", out))
 
+    def scontrol(self, *args: str) -> None:
+        """scontrol on this cluster (hold, release, update ...); a failure raises."""
+        subprocess.run(["scontrol", "--quiet", *args], env=self.env(), check=True, timeout=30)
+
     def jobs(self) -> list[int]:
         out = subprocess.run(["squeue", "-h", "-o", "%A"], env=self.env(), capture_output=True,
                              text=True, timeout=30).stdout

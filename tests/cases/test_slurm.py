@@ -28,6 +28,7 @@ TINY_END = 0.1      # s: the small preset's chute to 0.1 s (about 40 s on 2 rank
 # idle machine (with the neighbour skin of 0.5 d_p, 3.2 s took 64 s on the quiet machine: the
 # signal came after the end)
 CUT_END = 8.0
+CUT_WRITE = 0.1     # s: the cut run's write interval
 
 
 @pytest.fixture(scope="module")
@@ -165,7 +166,7 @@ def test_time_limit_checkpoint_and_continuation(cluster, dry_job, tmp_path):
     subprocess.run(["cp", "-a", f"{finished}/.", str(case)], check=True)
     held = sorted(p.name for p in case.iterdir())
     assert f"{TINY_END:g}" in held and "dem" in held
-    preset = _preset("chuteDry", tmp_path / "cut", CUT_END, 0.1)
+    preset = _preset("chuteDry", tmp_path / "cut", CUT_END, CUT_WRITE)
     env = dict(project_env(), CFDDEM_RUNS=str(tmp_path / "runs"))
     run = tmp_path / "runs/chuteDry-cut"
     t0 = time.monotonic()
@@ -174,8 +175,7 @@ def test_time_limit_checkpoint_and_continuation(cluster, dry_job, tmp_path):
     second = _continuation(cluster, run, first, timeout=300)
     assert second is not None, "the time limit did not cut the run:\n" + _log(run, first)[-3000:]
     assert cluster.job(second)["TimeLimit"] == "00:03:00"            # the same limit
-    scontrol = ["scontrol", "--quiet"]
-    subprocess.run([*scontrol, "hold", str(second)], env=cluster.env(), check=True, timeout=30)
+    cluster.scontrol("hold", str(second))
     rec1 = cluster.wait(first, timeout=300)
     log1 = _log(run, first)
     assert rec1["JobState"] == "COMPLETED", rec1
@@ -185,12 +185,10 @@ def test_time_limit_checkpoint_and_continuation(cluster, dry_job, tmp_path):
     stopped = float(m.group(1))
     assert 0 < stopped < CUT_END
     assert (run / f"dem/restart/{stopped:g}.complete").is_file()     # the checkpoint at the signal
-    end = round((math.ceil(stopped / 0.1) + 3) * 0.1, 6)              # on the 0.1 s writes
+    end = round((math.ceil(stopped / CUT_WRITE) + 3) * CUT_WRITE, 6)  # on a write
     preset.write_text(re.sub(r"endTime\s+[^;]+;", f"endTime {end:g};", preset.read_text()))
-    subprocess.run([*scontrol, "update", f"JobId={second}", "TimeLimit=15"],
-                   env=cluster.env(), check=True, timeout=30)
-    subprocess.run([*scontrol, "release", str(second)], env=cluster.env(), check=True,
-                   timeout=30)
+    cluster.scontrol("update", f"JobId={second}", "TimeLimit=15")
+    cluster.scontrol("release", str(second))
     rec2 = cluster.wait(second, timeout=600)
     wall = time.monotonic() - t0
     log2 = _log(run, second)
