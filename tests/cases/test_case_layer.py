@@ -62,6 +62,25 @@ def assert_same(got, want, where: str) -> None:
         assert got == want, where
 
 
+def shell_switch(case: Path, file: str, entry: str) -> bool:
+    """The entry as the case scripts read a switch (etc/caseFunctions' foamSwitch)."""
+    cmd = f". '{PROJECT}/etc/caseFunctions' && foamSwitch {file} {entry}"
+    return subprocess.run(["bash", "-c", cmd], cwd=case, env=dict(project_env(), PWD=str(case)),
+                          capture_output=True).returncode == 0
+
+
+def assert_switches_read(case: Path, blocks: dict) -> int:
+    """Every on/off entry of a preset reads the same in the Allrun's shell: foamlib writes a
+    true as 'yes', which a shell test for 'true' took as off (the steady stop never started)."""
+    n = 0
+    for file, block in blocks.items():
+        for entry, want in caselayer.flatten(block):
+            if isinstance(want, bool):
+                assert shell_switch(case, file, entry) is want, f"{file} {entry} (foamSwitch)"
+                n += 1
+    return n
+
+
 def assert_preset_read(case: Path, blocks: dict) -> int:
     """Every entry of every file block is what OpenFOAM and caselayer.read give."""
     n = 0
@@ -96,6 +115,10 @@ def test_chute_presets_leave_the_case_clean(tmp_path, scene):
         blocks = caselayer.read_preset(case / "presets" / preset)
         mesh = blocks.pop("mesh")
         assert assert_preset_read(case, blocks) > 0
+        assert_switches_read(case, blocks)
+        # the paper-size presets stop at a detected steady state, endTime only a cap
+        assert shell_switch(case, "system/steadyStopDict", "enabled") is (preset != "small"), \
+            f"{scene} {preset}: steadyStopDict enabled"
         # an entry no preset block sets is the template's (the layer of the preset before went)
         assert foam_value(case, "system/decomposeParDict", "numberOfSubdomains") == \
             blocks.get("system/decomposeParDict", {}).get("numberOfSubdomains", 2)
