@@ -21,6 +21,7 @@ from __future__ import annotations
 
 import argparse
 import json
+import re
 import shutil
 import sys
 from collections.abc import Sequence
@@ -65,14 +66,27 @@ def provenance(case: Path, wall_time: float | None) -> dict:
     out: dict = {}
     pt = case / "provenance.txt"
     if pt.is_file():
-        words = pt.read_text().split()
-        out.update({words[i]: words[i + 1] for i in range(0, len(words) - 1, 2)})
+        # free text written by whoever launched the run: kept line by line, with the commit
+        # picked out where a line names one
+        text = pt.read_text()
+        out["notes"] = [ln.strip() for ln in text.splitlines() if ln.strip()]
+        m = re.search(r"\bcommit\s+([0-9a-f]{4,40})\b", text)
+        if m:
+            out["commit"] = m.group(1)
+        m = re.search(r"\bdirty\s+(\d+)\b", text)
+        if m:
+            out["dirty"] = int(m.group(1))
     inflow = case / "dem/inflow.json"
     if inflow.is_file():
         out["preset"] = json.loads(inflow.read_text()).get("preset")
         out["inflow"] = json.loads(inflow.read_text())
     dec = case / "system/decomposeParDict"
-    if (case / "processor0").is_dir() and dec.is_file():
+    log = case / "log.vansDemFoam"
+    nprocs = re.search(r"^nProcs\s*:\s*(\d+)", log.read_text(errors="replace")[:20000],
+                       re.M) if log.is_file() else None
+    if nprocs:                       # what the solver ran on (its log's header)
+        out["ranks"] = int(nprocs.group(1))
+    elif (case / "processor0").is_dir() and dec.is_file():
         for line in dec.read_text().splitlines():
             if line.strip().startswith("numberOfSubdomains"):
                 out["ranks"] = int(line.split()[1].rstrip(";"))

@@ -56,3 +56,22 @@ def test_froude_table_and_figures(tmp_path):
 def test_missing_profiles_is_a_clear_error(tmp_path, capsys):
     assert chuteresults.main(["--run", f"x={tmp_path}", "--out", str(tmp_path / "o")]) == 1
     assert "profiles.csv" in capsys.readouterr().err
+
+
+def test_free_text_provenance_is_kept_line_by_line(tmp_path):
+    """A launcher's provenance.txt is free text: its lines are kept as they are (not paired
+    word by word into keys such as '(outlet': 'geometry),'), the commit picked out."""
+    case = _case(tmp_path, "dry", 2.0, 1.0, (2.5, 0.96))
+    lines = ["project and binaries: project f5c17c2 snapshot with its build (2026-12-18 00:05)",
+             "commit c0a4aa9de988903570cc2340087446bdf1945d3f dirty 0",
+             "4.0-6.0 s: solver run directly (mpirun -np 2 vansDemFoam -parallel)"]
+    (case / "provenance.txt").write_text("\n".join(lines) + "\n\n")
+    # the ranks from the solver's log header, also where the processor folders are gone
+    (case / "log.vansDemFoam").write_text("Build  : v1912\nnProcs : 2\nHosts  :\n")
+    out = tmp_path / "res"
+    assert chuteresults.main(["--run", f"dry={case}", "--out", str(out)]) == 0
+    p = json.loads((out / "dry-summary.json").read_text())["provenance"]
+    assert p["notes"] == lines
+    assert p["commit"] == "c0a4aa9de988903570cc2340087446bdf1945d3f" and p["dirty"] == 0
+    assert p["ranks"] == 2
+    assert not any(k.startswith("(") or k.endswith(":") for k in p)
