@@ -23,7 +23,8 @@ of ``constant/couplingProperties``, or ``--dt``) stamped on each frame, axes in 
 * **Output**: the format follows ``--out``'s extension: ``.gif`` through Pillow (in the
   venv; the figure drawn once, the particles over it per frame), ``.mp4`` through matplotlib's
   FFMpegWriter, which needs ``ffmpeg`` on PATH (Debian: ``apt-get install ffmpeg``);
-  ``--format auto`` writes the MP4 when ffmpeg is there, else the GIF (the scenes' Allruns do).
+  ``--format auto`` writes the MP4 when ffmpeg is there, else the GIF (the scenes' Allruns do);
+  ``.png`` is one still, the last frame of the newest dump (the chute paper's Fig. 2).
 
 Bad input (no dump, an unknown view, a missing writer, no time step) stops with a message
 naming the path or option, exit status 2.
@@ -236,10 +237,24 @@ class _GifWriter:
         self._images.append(im)
 
 
+class _StillWriter:
+    """A PNG of one frame (the paper's Fig. 2: the flow at one instant, from the top)."""
+
+    @contextlib.contextmanager
+    def saving(self, fig, path: str, dpi: float):
+        self._fig, self._path, self._dpi = fig, path, dpi
+        yield self
+
+    def grab_frame(self) -> None:
+        self._fig.savefig(self._path, dpi=self._dpi)
+
+
 def _writer(out: Path, fps: float):
     from matplotlib import animation
 
     ext = out.suffix.lower()
+    if ext == ".png":
+        return _StillWriter()
     if ext == ".gif":
         try:
             import PIL  # noqa: F401
@@ -252,7 +267,8 @@ def _writer(out: Path, fps: float):
             raise AnimateError(f"--out {out}: an MP4 needs ffmpeg on PATH (Debian: apt-get "
                                "install ffmpeg); or write a .gif (Pillow)")
         return animation.FFMpegWriter(fps=fps, codec="h264", extra_args=["-pix_fmt", "yuv420p"])
-    raise AnimateError(f"--out {out}: unknown format {ext or '(no extension)'}; use .gif or .mp4")
+    raise AnimateError(f"--out {out}: unknown format {ext or '(no extension)'}; use .gif, .mp4 "
+                       "or .png (one frame)")
 
 
 def output_format(name: str) -> str:
@@ -294,6 +310,9 @@ def render(case: str | Path = ".", dumps: str = DUMPS, out: str | Path | None = 
             dt = case_time_step(case)
         except (OSError, ValueError) as exc:
             raise AnimateError(str(exc)) from None
+    still = isinstance(writer, _StillWriter)
+    if still:                               # one frame: the last of the newest dump
+        files = files[-1:]                  # (expand_paths sorts them by step)
     files, steps = select_dumps(files, stride, max_frames)
 
     # one pass; each frame reduced to what is drawn (float32), so the dumps are read once
@@ -314,6 +333,8 @@ def render(case: str | Path = ".", dumps: str = DUMPS, out: str | Path | None = 
                 fixed = (w.positions(), w.radius(1e-3))
     if not frames:
         raise AnimateError(f"no complete frame in {pattern}")
+    if still:
+        frames = frames[-1:]
     walls = case_walls(case, box)
     hv = resolve_view(view, walls)
     ih, iv = AXES.index(hv[0]), AXES.index(hv[1])

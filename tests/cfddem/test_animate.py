@@ -84,6 +84,22 @@ def test_gif_frames_times_and_colour_scale(tmp_path, capsys):
         assert top_pixels(0) == 0 and top_pixels(4) > 20
 
 
+def test_png_is_the_last_frame(tmp_path, capsys):
+    """A .png is one still (the paper's Fig. 2): the newest dump's frame, with its time."""
+    case = _case(tmp_path, 12)
+    assert animate.main(["--case", str(case), "-o", "post/fig2.png"]) == 0
+    assert "1 frame(s)" in capsys.readouterr().out
+    r = animate.render(case, out="post/still.png")
+    assert r.steps == [11 * EVERY] and r.times == pytest.approx([11 * EVERY * DT])
+    with Image.open(r.out) as im:
+        assert im.format == "PNG" and im.size[0] > 300
+        # the last frame's 1.2 m/s bead is drawn in the top colour of the (256-step) scale
+        import matplotlib
+        top = np.round(255 * np.array(matplotlib.colormaps["viridis"](1.0)[:3]))
+        rgb = np.asarray(im.convert("RGB"), float)[:, : int(0.85 * im.size[0])]
+        assert int((np.abs(rgb - top).max(axis=2) <= 3).sum()) > 20
+
+
 def test_stride_and_wall_particles(tmp_path):
     case = _case(tmp_path, 12)
     r = animate.render(case, out="post/s.gif", stride=4, wall_particles=True, view="side")
