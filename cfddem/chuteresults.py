@@ -10,7 +10,8 @@ and ``provenance.txt`` when present) it writes to ``DIR``:
 * ``<label>-profiles.csv`` and ``<label>-summary.json`` (the run's summary plus its provenance:
   commit, preset, ranks, beads at the end of the averaging window, the window, wall time);
 * ``froude.csv``: Fr at the contraction's entrance and end for each run, next to the paper's
-  value from the case's ``reference/paper.csv`` and the difference. Entrance: the mean over
+  value from the case's ``reference/paper.csv`` (``--reference LABEL=CSV``, or ``none`` where
+  the paper states no value for that run) and the difference. Entrance: the mean over
   x/L in [-0.05, 0.05]; end: the mean over x/L in [0.90, 0.98] (the beads are removed 2 d_p
   before the outlet, where the contraction ends in these presets);
 * ``fig3.png`` (cross-sectional alpha and depth along z), ``fig5.png`` (the runs overlaid:
@@ -46,14 +47,19 @@ PROJECT = Path(__file__).resolve().parents[1]
 DPI = 120            # the results folder's PNGs (several panels each: kept smaller than plots.DPI)
 
 
-def paper_froude(case: Path) -> dict[float, float]:
-    """x/L -> Fr of the case's reference/paper.csv (a run folder without one: the project's
-    scene of the same mode, chuteDry or chuteSlurry; empty when absent)."""
-    f = case / "reference/paper.csv"
-    if not f.is_file() and (case / "constant/couplingProperties").is_file():
+def paper_froude(case: Path, reference: str | None = None) -> dict[float, float]:
+    """x/L -> Fr of ``reference`` (a CSV in the scripts.compare schema; ``none``: no paper
+    value applies) or else of the case's reference/paper.csv (a run folder without one: the
+    project's scene of the same mode, chuteDry or chuteSlurry; empty when absent)."""
+    if reference == "none":
+        return {}
+    f = Path(reference) if reference is not None else case / "reference/paper.csv"
+    if reference is None and not f.is_file() and (case / "constant/couplingProperties").is_file():
         dry = str(read(case / "constant/couplingProperties").get("mode")) == "dry"
         f = PROJECT / "cases" / ("chuteDry" if dry else "chuteSlurry") / "reference/paper.csv"
     if not f.is_file():
+        if reference is not None:
+            raise FileNotFoundError(f"--reference {reference}: no such file")
         return {}
     out: dict[float, float] = {}
     for series in read_reference(f):
@@ -114,6 +120,9 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--wall-time", action="append", default=[], metavar="LABEL=SECONDS")
     p.add_argument("--note", action="append", default=[], metavar="LABEL=TEXT",
                    help="a line recorded in the run's summary (what was special about it)")
+    p.add_argument("--reference", action="append", default=[], metavar="LABEL=CSV|none",
+                   help="the paper's Fr for that run from this CSV, or none where the paper "
+                   "states none (default: the case's reference/paper.csv)")
     return p
 
 
@@ -122,6 +131,8 @@ def main(argv: Sequence[str] | None = None) -> int:
     runs = []
     walls = dict(w.split("=", 1) for w in a.wall_time)
     notes = dict(n.split("=", 1) for n in a.note)
+    refs: dict[str, dict[float, float]] = {}
+    references = dict(r.split("=", 1) for r in a.reference)
     try:
         for spec in a.run:
             label, case = spec.split("=", 1)
@@ -129,6 +140,7 @@ def main(argv: Sequence[str] | None = None) -> int:
             prof, meta = read_table(case_p / "post/profiles.csv")
             summary = json.loads((case_p / "post/summary.json").read_text())
             runs.append((label, case_p, prof, meta, summary))
+            refs[label] = paper_froude(case_p, references.get(label))
     except (ValueError, OSError) as e:
         print(f"chuteresults: {e}", file=sys.stderr)
         return 1
@@ -141,7 +153,7 @@ def main(argv: Sequence[str] | None = None) -> int:
         if label in notes:
             summary["note"] = notes[label]
         (a.out / f"{label}-summary.json").write_text(json.dumps(summary, indent=2) + "\n")
-        ref = paper_froude(case)
+        ref = refs[label]
         xl = prof["x/L"]
         for where, (lo, hi), pos in (("entrance", ENTRANCE, 0.0), ("end", END, 1.0)):
             fr = window_mean(xl, prof["Fr"], lo, hi)
@@ -153,14 +165,14 @@ def main(argv: Sequence[str] | None = None) -> int:
         f.write("run,where,x/L_lo,x/L_hi,Fr,Fr_paper,difference\n")
         for r in rows:
             f.write(f"{r[0]},{r[1]},{r[2]:g},{r[3]:g},{r[4]:.4g},{r[5]:.4g},{r[6]:+.4g}\n")
-    plots(runs, a.out)
+    plots(runs, refs, a.out)
     for r in rows:
         print(f"{r[0]:>12s} {r[1]:>8s}: Fr {r[4]:.3g}  (paper {r[5]:.3g}, {r[6]:+.3g})")
     print(f"wrote {a.out}")
     return 0
 
 
-def plots(runs, out: Path) -> None:
+def plots(runs, refs: dict[str, dict[float, float]], out: Path) -> None:
     from matplotlib.figure import Figure
 
     from .plots import _marks, _save, contraction_marks, label
@@ -176,8 +188,8 @@ def plots(runs, out: Path) -> None:
             ax.set_ylabel(ylab)
             _marks(ax, contraction_marks(runs[0][3], "z"), legend=(q == quantities[0]))
             if q == "Fr":
-                for k, (lab, case, _prof, meta, _summary) in enumerate(runs):
-                    ref = paper_froude(case)
+                for k, (lab, _case, _prof, meta, _summary) in enumerate(runs):
+                    ref = refs[lab]
                     z0 = float(meta["contraction_start"])
                     z1 = float(meta["contraction_end"])
                     if ref:

@@ -75,3 +75,22 @@ def test_free_text_provenance_is_kept_line_by_line(tmp_path):
     assert p["commit"] == "c0a4aa9de988903570cc2340087446bdf1945d3f" and p["dirty"] == 0
     assert p["ranks"] == 2
     assert not any(k.startswith("(") or k.endswith(":") for k in p)
+
+
+def test_reference_none_and_a_given_file(tmp_path, capsys):
+    """--reference LABEL=none: the paper states no Fr for that run (Table 1's chute), so the
+    table holds none, not the Fig. 4 box's; --reference LABEL=CSV reads that file instead."""
+    case = _case(tmp_path, "dry", 2.0, 1.0, (2.5, 0.96))
+    other = tmp_path / "other.csv"
+    other.write_text("quantity,coordinate,position,value,uncertainty,source\n"
+                     "Fr,x/L,0,3.0,,x\nFr,x/L,1,1.5,,x\n")
+    for ref, want in (("none", ("nan", "nan")), (str(other), ("3", "1.5"))):
+        out = tmp_path / f"res-{len(want[0])}"
+        assert chuteresults.main(["--run", f"dry={case}", "--out", str(out),
+                                  "--reference", f"dry={ref}"]) == 0
+        rows = [ln.split(",") for ln in (out / "froude.csv").read_text().splitlines()
+                if ln.startswith("dry,")]
+        assert (rows[0][5], rows[1][5]) == want
+    assert chuteresults.main(["--run", f"dry={case}", "--out", str(tmp_path / "r"),
+                              "--reference", f"dry={tmp_path}/missing.csv"]) == 1
+    assert "missing.csv" in capsys.readouterr().err
