@@ -49,6 +49,7 @@ LONG = (
     "cases/bridging/test_bridging.py::test_wide_never_narrow_always[coupled-8-False]",
     "bench/test_bench_quick.py",
     "bench/test_soak.py::test_a_stopped_rank_is_caught_with_its_stacks",
+    "coupling/test_smoothing.py::test_fluidized_bed_with_smoothing[1-cell-per-d]",
 )
 
 
@@ -80,8 +81,13 @@ def _matches(test_id: str, pattern: str) -> bool:
 def pytest_collection_modifyitems(config: pytest.Config, items: list[pytest.Item]) -> None:
     ids = [_id(item) for item in items]
     collected = {i.partition("::")[0] for i in ids}
+    # a stale pattern is an error, checked where whole modules were collected (a node id on
+    # the command line, module::test[row], leaves the module's other rows out)
+    by_node = {a.partition("::")[0] for a in config.args if "::" in a}
     for pattern in SLOW + QUICK + LONG:
         module = pattern.partition("::")[0]
+        if any(Path(a).resolve() == (TESTS / module).resolve() for a in by_node):
+            continue
         if module in collected and not any(_matches(i, pattern) for i in ids):
             raise pytest.UsageError(f"tests/conftest.py: '{pattern}' names no test of {module}")
     for item, test_id in zip(items, ids):

@@ -177,6 +177,7 @@ EPS_UNSMOOTHED = 0.582
 # name, cells across the 1 cm column, bandwidth, largest dP error, largest eps change
 FLUIDBED = [
     ("0.5-cells-per-d", 5, 3, 0.03, 0.02),
+    ("1-cell-per-d", 10, 3, 0.03, 0.02),
 ]
 
 
