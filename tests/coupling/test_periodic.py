@@ -143,6 +143,29 @@ def test_void_fraction_moves_with_the_particles_across_periodic_faces(tmp_path, 
                                atol=tol * (1 - eps_a).max())
 
 
+def test_big_particle_across_processor_faces_as_serial(tmp_path):
+    """The bigParticle staircase on 2 ranks (cut normal to z) is the serial one, cell by cell:
+    the cells across a processor face (the plane z = L/2, and the processorCyclic z faces)
+    whose centres a sphere covers take their share on the neighbouring rank, instead of the
+    whole volume folding back into the cells of the particle's own rank."""
+    probe = _copy(tmp_path / "probe")
+    L = _box(probe)
+    shutil.rmtree(probe)
+    c = L / N
+    p = np.array([[0.5 * c, 0.5 * c, 2 * c + 1e-4, 3e-3],     # on the processor plane
+                  [2.5 * c, 2.5 * c, 1e-4, 3e-3],            # on the processorCyclic faces
+                  [1.5 * c, 2.5 * c, 2 * c - 2e-4, 3.5e-3]])  # larger, on the plane
+    serial = _run(_prepare(tmp_path / "serial", "bigParticle", None, p), 1)
+    parallel = _run(_prepare(tmp_path / "parallel", "bigParticle", None, p), 2)
+    solid = math.pi / 6 * np.sum(p[:, 3] ** 3)
+    V = c ** 3
+    assert np.sum(1 - parallel) * V == pytest.approx(solid, rel=1e-12)
+    s3 = (1 - serial).reshape(N, N, N)
+    # each sphere covers the cell centres on both sides of its plane (serial)
+    assert s3[1, 0, 0] > 0 and s3[2, 0, 0] > 0 and s3[0, 2, 2] > 0 and s3[N - 1, 2, 2] > 0
+    np.testing.assert_allclose(1 - parallel, 1 - serial, rtol=0, atol=1e-10 * (1 - serial).max())
+
+
 def _last_dump(case) -> dict[int, np.ndarray]:
     """id -> (vx, vy, vz) of the last LIGGGHTS dump (dem/out/dump.<step>.liggghts)."""
     dumps = sorted((case / "dem/out").glob("dump.*.liggghts"), key=lambda p: int(p.name.split(".")[1]))

@@ -1,6 +1,8 @@
 #include "bigParticleVoidFraction.H"
 #include "addToRunTimeSelectionTable.H"
 #include "HashSet.H"
+#include "processorPolyPatch.H"
+#include "syncTools.H"
 
 namespace Foam
 {
@@ -20,13 +22,26 @@ Foam::bigParticleVoidFraction::bigParticleVoidFraction
 )
 :
     voidFractionModel(dict, mesh, locate),
-    radiusFactor_(dict.getOrDefault<scalar>("radiusFactor", 1.0))
+    radiusFactor_(dict.getOrDefault<scalar>("radiusFactor", 1.0)),
+    nbrProc_(mesh.nBoundaryFaces(), -1)
 {
     if (radiusFactor_ <= 0)
     {
         FatalIOErrorInFunction(dict)
             << "radiusFactor " << radiusFactor_ << " must be positive"
             << exit(FatalIOError);
+    }
+    syncTools::swapBoundaryCellList(mesh, mesh.cellCentres(), nbrCentre_);
+    syncTools::swapBoundaryCellList(mesh, mesh.cellVolumes(), nbrVolume_);
+    syncTools::swapBoundaryCellList(mesh, identity(mesh.nCells()), nbrCell_);
+    for (const polyPatch& pp : mesh.boundaryMesh())
+    {
+        if (!isA<processorPolyPatch>(pp)) continue;
+        const label proc = refCast<const processorPolyPatch>(pp).neighbProcNo();
+        for (label f = 0; f < pp.size(); ++f)
+        {
+            nbrProc_[pp.start() + f - mesh.nInternalFaces()] = proc;
+        }
     }
 }
 
@@ -55,9 +70,12 @@ Foam::scalar Foam::bigParticleVoidFraction::addParticle
     // The own cell is always visited, so the walk starts even when the
     // particle covers no centre at all.
     DynamicList<label> covered;
+    DynamicList<label> coveredAcross;       // boundary faces of processor patches
+    HashSet<labelPair, labelPair::Hash<>> seenAcross;   // (rank, cell) once
     DynamicList<label> front(1, celli);
     labelHashSet visited;
     visited.insert(celli);
+    const label nInternal = mesh_.nInternalFaces();
     while (front.size())
     {
         DynamicList<label> next;
@@ -68,6 +86,22 @@ Foam::scalar Foam::bigParticleVoidFraction::addParticle
             margin = min(margin, mag(Foam::sqrt(dist2) - R));
             if (in) covered.append(c);
             if (!in && c != celli) continue;
+            for (const label f : mesh_.cells()[c])
+            {
+                if (f < nInternal || nbrProc_[f - nInternal] < 0) continue;
+                const label bf = f - nInternal;
+                const scalar d2 =
+                    magSqr(periodic.minimumImage(nbrCentre_[bf] - p));
+                margin = min(margin, mag(Foam::sqrt(d2) - R));
+                if
+                (
+                    d2 <= R2
+                 && seenAcross.insert(labelPair(nbrProc_[bf], nbrCell_[bf]))
+                )
+                {
+                    coveredAcross.append(bf);
+                }
+            }
             for (const label n : cc[c])
             {
                 if (visited.insert(n)) next.append(n);
@@ -80,7 +114,7 @@ Foam::scalar Foam::bigParticleVoidFraction::addParticle
         front.transfer(next);
     }
 
-    if (covered.empty())
+    if (covered.empty() && coveredAcross.empty())
     {
         kernel.add(celli, 1);
     }
@@ -88,7 +122,12 @@ Foam::scalar Foam::bigParticleVoidFraction::addParticle
     {
         scalar sumV = 0;
         for (const label c : covered) sumV += V[c];
+        for (const label bf : coveredAcross) sumV += nbrVolume_[bf];
         for (const label c : covered) kernel.add(c, V[c]/sumV);
+        for (const label bf : coveredAcross)
+        {
+            kernel.add(particleKernel::remote(bf), nbrVolume_[bf]/sumV);
+        }
     }
     kernel.close();
     return margin;
