@@ -23,7 +23,8 @@ Foam::bigParticleVoidFraction::bigParticleVoidFraction
 :
     voidFractionModel(dict, mesh, locate),
     radiusFactor_(dict.getOrDefault<scalar>("radiusFactor", 1.0)),
-    nbrProc_(mesh.nBoundaryFaces(), -1)
+    nbrProc_(mesh.nBoundaryFaces(), -1),
+    anyProcessor_(false)
 {
     if (radiusFactor_ <= 0)
     {
@@ -37,6 +38,7 @@ Foam::bigParticleVoidFraction::bigParticleVoidFraction
     for (const polyPatch& pp : mesh.boundaryMesh())
     {
         if (!isA<processorPolyPatch>(pp)) continue;
+        anyProcessor_ = anyProcessor_ || pp.size() > 0;
         const label proc = refCast<const processorPolyPatch>(pp).neighbProcNo();
         for (label f = 0; f < pp.size(); ++f)
         {
@@ -76,6 +78,7 @@ Foam::scalar Foam::bigParticleVoidFraction::addParticle
     labelHashSet visited;
     visited.insert(celli);
     const label nInternal = mesh_.nInternalFaces();
+    static const labelList noFaces;
     while (front.size())
     {
         DynamicList<label> next;
@@ -86,7 +89,7 @@ Foam::scalar Foam::bigParticleVoidFraction::addParticle
             margin = min(margin, mag(Foam::sqrt(dist2) - R));
             if (in) covered.append(c);
             if (!in && c != celli) continue;
-            for (const label f : mesh_.cells()[c])
+            for (const label f : anyProcessor_ ? mesh_.cells()[c] : noFaces)
             {
                 if (f < nInternal || nbrProc_[f - nInternal] < 0) continue;
                 const label bf = f - nInternal;

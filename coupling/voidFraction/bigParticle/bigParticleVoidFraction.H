@@ -33,6 +33,8 @@ class bigParticleVoidFraction
     List<scalar> nbrVolume_;
     List<label> nbrProc_;
     List<label> nbrCell_;
+    // Whether this rank has processor faces at all (serial: the face loop is skipped)
+    bool anyProcessor_;
 
 public:
 
