@@ -22,6 +22,10 @@ A preset is an OpenFOAM dictionary in the case's ``presets/`` folder::
 4. prints (and writes to ``dem/inflow.json``) the inflow and the dimensionless numbers:
    inflow solid fraction, particle rate, Fr at the gate, b_c/b_0, d_p/b_0, Stokes number.
 
+``--ranks N`` (``./Allrun <preset> parallel N``) decomposes into N ranks instead of the
+preset's count, keeping its split: as many cuts across the width as both allow, the rest along
+the stream (:func:`decomposition`).
+
 ``python -m cfddem.chutecase numbers --case DIR`` prints step 4 for a set-up case.
 """
 from __future__ import annotations
@@ -214,13 +218,39 @@ def numbers(case: Path) -> dict[str, float]:
     return out
 
 
-def setup(case: Path, preset_name: str) -> dict[str, float]:
+DECOMPOSE = "system/decomposeParDict"
+
+
+def decomposition(split: Sequence[int], ranks: int) -> list[int]:
+    """The preset's ``simple`` split ``(nx ny nz)`` brought to ``ranks`` subdomains: the cuts
+    across the width (x) and depth (y) it has, as far as ``ranks`` divides by them, the rest
+    along the stream (z). Across the width is what the preset chose where the stream fills the
+    chute from its inlet (LIGGGHTS 3.8 does not rebalance: cases/chuteDry/README.md)."""
+    if ranks < 1:
+        raise ValueError(f"--ranks {ranks}: at least 1")
+    nx = math.gcd(int(split[0]), ranks)
+    ny = math.gcd(int(split[1]), ranks // nx)
+    return [nx, ny, ranks // (nx * ny)]
+
+
+def set_ranks(case: Path, ranks: int) -> list[int]:
+    """numberOfSubdomains and coeffs/n of the case's decomposeParDict (its layer) for ``ranks``."""
+    file = case / DECOMPOSE
+    n = decomposition(read(file).get("coeffs", {}).get("n", [1, 1, ranks]), ranks)
+    set_entries(file, {"numberOfSubdomains": ranks, "coeffs/n": n})
+    return n
+
+
+def setup(case: Path, preset_name: str, ranks: int | None = None) -> dict[str, float]:
     case = case.resolve()
     path = preset_path(case, preset_name)
     preset = read_preset(path)
     print(f"preset {path.name} ({path}):")
     clean(case)                        # the layer of an earlier preset goes
     apply_preset(case, {k: v for k, v in preset.items() if k != "mesh"}, source=str(path))
+    if ranks is not None:
+        n = set_ranks(case, ranks)
+        print(f"  {DECOMPOSE}: {ranks} ranks, simple ({' '.join(map(str, n))}) (--ranks)")
     geo = make_mesh(case, preset.get("mesh", {}))
     sync_geometry(case, geo)
     nums = numbers(case)
@@ -235,12 +265,15 @@ def setup(case: Path, preset_name: str) -> dict[str, float]:
 RUN_CONTROL = "system/controlDict"
 
 
-def continue_run(case: Path, preset_name: str) -> None:
-    """Re-apply the run control of the preset to a case that continues from its checkpoint."""
+def continue_run(case: Path, preset_name: str, ranks: int | None = None) -> None:
+    """Re-apply the run control of the preset to a case that continues from its checkpoint
+    (and ``ranks`` to a run not yet decomposed: a serial run continued in parallel)."""
     path = preset_path(case.resolve(), preset_name)
     block = read_preset(path).get(RUN_CONTROL)
     if block:
         apply_preset(case, {RUN_CONTROL: block}, source=str(path))
+    if ranks is not None:
+        set_ranks(case.resolve(), ranks)
 
 
 def print_numbers(nums: Mapping[str, float]) -> None:
@@ -298,6 +331,8 @@ def main(argv: Sequence[str] | None = None) -> int:
     s = sub.add_parser("setup", help="apply a preset, mesh, sync geometry, print numbers")
     s.add_argument("--case", default=".")
     s.add_argument("--preset", default="small")
+    s.add_argument("--ranks", type=int, default=None,
+                   help="decompose into this many ranks, not the preset's numberOfSubdomains")
     n = sub.add_parser("numbers", help="print the inflow and dimensionless numbers")
     n.add_argument("--case", default=".")
     lt = sub.add_parser("latest", help="print the latest written time (0 if none)")
@@ -307,6 +342,7 @@ def main(argv: Sequence[str] | None = None) -> int:
     co = sub.add_parser("continue", help="re-apply the preset's run control (system/controlDict)")
     co.add_argument("--case", default=".")
     co.add_argument("--preset", default="small")
+    co.add_argument("--ranks", type=int, default=None)
     ld = sub.add_parser("lastdump", help="print the time of the last DEM dump")
     ld.add_argument("--case", default=".")
     ld.add_argument("--dt", type=float, required=True)
@@ -316,13 +352,13 @@ def main(argv: Sequence[str] | None = None) -> int:
         return 3
     try:
         if args.cmd == "setup":
-            setup(Path(args.case), args.preset)
+            setup(Path(args.case), args.preset, args.ranks)
         elif args.cmd == "latest":
             print(f"{latest_time(Path(args.case)):g}")
         elif args.cmd == "prune":
             print(f"{prune_to_checkpoint(Path(args.case)):g}")
         elif args.cmd == "continue":
-            continue_run(Path(args.case), args.preset)
+            continue_run(Path(args.case), args.preset, args.ranks)
         elif args.cmd == "lastdump":
             print(f"{last_dump_time(Path(args.case), args.dt):g}")
         else:

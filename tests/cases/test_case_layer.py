@@ -8,6 +8,7 @@ from __future__ import annotations
 
 import json
 import math
+import re
 import shutil
 import subprocess
 from pathlib import Path
@@ -192,3 +193,43 @@ def test_a_restart_changes_no_dictionary(tmp_path):
     log = (case / "log.vansDemFoam.restart").read_text()
     assert f"Create mesh for time = {marks[-2].stem}" in log and "\nEnd" in log
     assert status(case) == ""
+
+
+def test_setup_with_ranks_keeps_the_presets_split(tmp_path):
+    """`chutecase setup --ranks N` (./Allrun <preset> parallel N): N subdomains, the preset's
+    cuts across the width kept where N divides by them; the tracked files as committed."""
+    for scene, preset, want in (("chuteDry", "paper", [2, 1, 1]),
+                                ("chuteSlurry", "paper", [1, 1, 2])):
+        case = committed_copy(tmp_path / scene, scene)
+        out = run(["python", "-m", "cfddem.chutecase", "setup", "--case", ".", "--preset",
+                   preset, "--ranks", "2"], cwd=case).stdout
+        assert "2 ranks, simple" in out, out[-1000:]
+        assert foam_value(case, "system/decomposeParDict", "numberOfSubdomains") == 2
+        assert_same(foam_value(case, "system/decomposeParDict", "coeffs/n"), want, scene)
+        assert status(case) == "", f"{scene}: tracked files changed"
+
+
+RANKS_PRESET = """FoamFile { version 2.0; format ascii; class dictionary; object fourRanks; }
+mesh { length 0.05; width 0.015; height 0.018; contraction_length 0.01; exit_ratio 0.99;
+       gate_height 0.011; inclination 30; d_p 0.001; }
+"system/controlDict" { endTime 0.02; writeInterval 0.02; }
+"system/decomposeParDict" { numberOfSubdomains 4; coeffs { n (2 1 2); } }
+"constant/couplingProperties" { dem { variables { alphaIn 0.12; dumpEvery 100; } } }
+"""
+
+
+def test_parallel_n_runs_on_n_ranks_and_a_continuation_keeps_them(tmp_path):
+    """A preset of 4 ranks run with `parallel 2` runs on 2 (OpenFOAM and LIGGGHTS), the
+    tracked files as committed; continuing it on 3 is refused with the count it has."""
+    case = committed_copy(tmp_path, "chuteDry")
+    preset = tmp_path / "fourRanks"
+    preset.write_text(RANKS_PRESET)
+    run(["./Allrun", str(preset), "parallel", "2"], cwd=case, timeout=300)
+    assert sorted(p.name for p in case.glob("processor*")) == ["processor0", "processor1"]
+    assert re.search(r"^nProcs\s*:\s*2$", (case / "log.vansDemFoam").read_text(), re.M)
+    assert "2 by 1 by 1 MPI processor grid" in (case / "log.liggghts").read_text()
+    assert status(case) == "", "tracked files changed"
+    proc = run(["./Allrun", str(preset), "parallel", "3"], cwd=case, timeout=120, check=False)
+    assert proc.returncode != 0
+    assert "decomposed into 2 ranks" in proc.stderr and "parallel 2" in proc.stderr
+    assert_clean_after_allclean(case)

@@ -118,3 +118,28 @@ def test_permeable_walls_with_wedges_mesh_the_box_and_wall_the_blunt_ends(tmp_pa
     blunt = atoms[np.isclose(atoms[:, 2], 0.04 - 0.5 * d_w)]
     assert len(blunt) > 0 and (np.abs(blunt[:, 0]) > 0.005).all()   # between b_c/2 and b_0/2
     assert np.abs(blunt[:, 0]).max() < 0.01
+
+
+# the preset's split, ranks asked for, the split used: the cuts across the width the preset
+# has where the ranks divide by them, the rest along the stream
+RANKS = [
+    ((2, 1, 8), 16, [2, 1, 8]),
+    ((2, 1, 8), 2, [2, 1, 1]),
+    ((2, 1, 8), 4, [2, 1, 2]),
+    ((2, 1, 8), 3, [1, 1, 3]),
+    ((1, 1, 8), 2, [1, 1, 2]),
+    ((1, 1, 2), 1, [1, 1, 1]),
+    ((4, 1, 1), 6, [2, 1, 3]),
+]
+
+
+@pytest.mark.parametrize("split, ranks, want", RANKS)
+def test_ranks_keep_the_presets_split(split, ranks, want):
+    n = chutecase.decomposition(split, ranks)
+    assert n == want
+    assert n[0] * n[1] * n[2] == ranks
+
+
+def test_zero_ranks_is_refused():
+    with pytest.raises(ValueError, match="at least 1"):
+        chutecase.decomposition((1, 1, 2), 0)
