@@ -219,6 +219,7 @@ def numbers(case: Path) -> dict[str, float]:
 
 
 DECOMPOSE = "system/decomposeParDict"
+RUN_CONTROL = "system/controlDict"
 
 
 def decomposition(split: Sequence[int], ranks: int) -> list[int]:
@@ -241,6 +242,17 @@ def set_ranks(case: Path, ranks: int) -> list[int]:
     return n
 
 
+def check_run_length(case: Path) -> None:
+    """A fresh run must reach its first coupling step: an endTime below deltaT (one coupling
+    interval, 0.01 s in mode dry) ran no step and ended without writing anything."""
+    control = read(case / RUN_CONTROL)
+    end, dt = float(control["endTime"]), float(control["deltaT"])
+    if end < dt * (1 - 1e-9):
+        raise ValueError(f"{case / RUN_CONTROL}: endTime {end:g} is shorter than one coupling "
+                         f"interval (deltaT {dt:g} = dem/timeStep x dem/stepsPerCoupling in "
+                         f"{COUPLING}): no step would run")
+
+
 def setup(case: Path, preset_name: str, ranks: int | None = None) -> dict[str, float]:
     case = case.resolve()
     path = preset_path(case, preset_name)
@@ -251,6 +263,7 @@ def setup(case: Path, preset_name: str, ranks: int | None = None) -> dict[str, f
     if ranks is not None:
         n = set_ranks(case, ranks)
         print(f"  {DECOMPOSE}: {ranks} ranks, simple ({' '.join(map(str, n))}) (--ranks)")
+    check_run_length(case)
     geo = make_mesh(case, preset.get("mesh", {}))
     sync_geometry(case, geo)
     nums = numbers(case)
@@ -262,7 +275,6 @@ def setup(case: Path, preset_name: str, ranks: int | None = None) -> dict[str, f
 
 # the entries a continued run takes from its preset again (an extended endTime, a closer
 # writeInterval); everything else stays as the run was set up, or the checkpoint would not match
-RUN_CONTROL = "system/controlDict"
 
 
 def continue_run(case: Path, preset_name: str, ranks: int | None = None) -> None:

@@ -143,3 +143,15 @@ def test_ranks_keep_the_presets_split(split, ranks, want):
 def test_zero_ranks_is_refused():
     with pytest.raises(ValueError, match="at least 1"):
         chutecase.decomposition((1, 1, 2), 0)
+
+
+def test_an_end_time_below_one_coupling_interval_is_refused(case):
+    """mode dry couples every 0.01 s: endTime 0.005 ran no step and wrote nothing, and the
+    Allrun failed later in reconstructPar ("No times selected")."""
+    shutil.copytree(CASES / "chuteDry/system", case / "system")
+    caselayer.set_entry(case / "system/controlDict", "endTime", 0.005)
+    with pytest.raises(ValueError, match=r"controlDict: endTime 0.005 is shorter than one "
+                                         r"coupling interval \(deltaT 0.01"):
+        chutecase.check_run_length(case)
+    caselayer.set_entry(case / "system/controlDict", "endTime", 0.01)
+    chutecase.check_run_length(case)

@@ -1,7 +1,7 @@
 """The chute's DEM neighbour skin (dem.variables ``neighborSkin``, in d_p, cases/chuteShared/in.liggghts):
 the value reaches LIGGGHTS's ``neighbor`` command as a length, the default is the input's own
 when a case sets none, and a skin that is not positive stops the run at its start naming the
-file and the key. DEM alone (chuteDry, mode dry) in a short chute, a few steps."""
+file and the key. DEM alone (chuteDry, mode dry) in a short chute, one coupling interval (400 steps)."""
 from __future__ import annotations
 
 import re
@@ -14,8 +14,8 @@ from cfddem.foamcase import copy_case, run
 PRESET = """FoamFile { version 2.0; format ascii; class dictionary; object test; }
 mesh { length 0.05; width 0.015; height 0.018; contraction_length 0.01; exit_ratio 0.99;
        gate_height 0.011; inclination 19; d_p 0.001; }
-"system/controlDict" { endTime 0.002; writeInterval 0.002; }
-"constant/couplingProperties" { dem { variables { dumpEvery 1000; %s } } }
+"system/controlDict" { endTime 0.01; writeInterval 0.01; }
+"constant/couplingProperties" { dem { variables { dumpEvery 200; %s } } }
 """
 
 
