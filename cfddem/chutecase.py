@@ -219,6 +219,8 @@ def numbers(case: Path) -> dict[str, float]:
 
 
 DECOMPOSE = "system/decomposeParDict"
+# the entries a continued run takes from its preset again (an extended endTime, a closer
+# writeInterval); everything else stays as the run was set up, or the checkpoint would not match
 RUN_CONTROL = "system/controlDict"
 
 
@@ -271,10 +273,6 @@ def setup(case: Path, preset_name: str, ranks: int | None = None) -> dict[str, f
     (case / "dem/inflow.json").write_text(json.dumps({"preset": path.name, **nums}, indent=2) + "\n")
     print_numbers(nums)
     return nums
-
-
-# the entries a continued run takes from its preset again (an extended endTime, a closer
-# writeInterval); everything else stays as the run was set up, or the checkpoint would not match
 
 
 def continue_run(case: Path, preset_name: str, ranks: int | None = None) -> None:
