@@ -45,6 +45,7 @@ def chute_run(request, tmp_path_factory):
     out = run(["./Allrun", "test"] + (["parallel"] if ranks > 1 else []), cwd=case,
               timeout=900).stdout
     assert "results in" in out
+    (case / "log.allrun.out").write_text(out)
     geo = json.loads((case / "dem/mesh/geometry.json").read_text())
     inflow = json.loads((case / "dem/inflow.json").read_text())
     frames = list(iter_dump(str(case / "dem/out/dump.*.liggghts"), dt=DT))
@@ -140,6 +141,21 @@ def test_steady_state_detected(chute_run):
     t_s = summary.get("t_steady")
     assert t_s is not None and t_s < frames[-1].time, f"{name}: no steady state"
     assert "no steady state detected" not in (case / "log.profiles").read_text()
+
+
+def test_the_answer_by_window_ends_every_run(chute_run):
+    """chutePost writes the answer by 0.5 s window (cfddem.chutewindows): four whole windows
+    in 2 s; the dry chute is steady from about 1 s, so its last two agree at the
+    contraction's entrance and end."""
+    name, case, geo, inflow, frames = chute_run
+    rows, _ = read_table(case / "post/windows.csv")
+    assert list(rows["t_end_s"]) == pytest.approx([0.5, 1.0, 1.5, 2.0])
+    assert "the answer by 0.5 s window" in (case / "log.allrun.out").read_text()
+    if name == "chuteDry":
+        for where in ("entrance", "end"):
+            last, before = rows[f"Fr_{where}"][-1], rows[f"Fr_{where}"][-2]
+            print(f"{name}: Fr {where} {before:.3f} -> {last:.3f} over the last two windows")
+            assert last == pytest.approx(before, rel=0.1)
 
 
 def _window(prof, lo, hi, key):
