@@ -233,3 +233,13 @@ def test_parallel_n_runs_on_n_ranks_and_a_continuation_keeps_them(tmp_path):
     assert proc.returncode != 0
     assert "decomposed into 2 ranks" in proc.stderr and "parallel 2" in proc.stderr
     assert_clean_after_allclean(case)
+
+
+def test_two_presets_are_refused(tmp_path):
+    """`./Allrun paper small` named two presets, and the second silently replaced the first."""
+    case = committed_copy(tmp_path, "chuteDry")
+    proc = run(["./Allrun", "paper", "parallel", "2", "small"], cwd=case, timeout=60, check=False)
+    assert proc.returncode != 0
+    assert "two presets given ('paper', 'small')" in proc.stderr
+    assert not (case / "log.setup").exists()
+    assert status(case) == ""
