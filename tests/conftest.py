@@ -50,6 +50,7 @@ LONG = (
     "bench/test_bench_quick.py",
     "bench/test_soak.py::test_a_stopped_rank_is_caught_with_its_stacks",
     "coupling/test_smoothing.py::test_fluidized_bed_with_smoothing[1-cell-per-d]",
+    "coupling/test_smoothing.py::test_fluidized_bed_with_smoothing[2-cells-per-d]",
 )
 
 

@@ -174,10 +174,11 @@ BED = dict(n=2025, d=1e-3, rho_p=2500.0, rho_f=1000.0, nu=1e-6, width=0.01, leng
 # the bed's mean eps without smoothing at 0.5 cells/d (bench/RESULTS.md, DiFelice): 0.582
 EPS_UNSMOOTHED = 0.582
 
-# name, cells across the 1 cm column, bandwidth, largest dP error, largest eps change
+# name, cells across the 1 cm column, bandwidth, largest dP error, largest eps change, run limit [s]
 FLUIDBED = [
-    ("0.5-cells-per-d", 5, 3, 0.03, 0.02),
-    ("1-cell-per-d", 10, 3, 0.03, 0.02),
+    ("0.5-cells-per-d", 5, 3, 0.03, 0.02, 600),
+    ("1-cell-per-d", 10, 3, 0.03, 0.02, 1200),
+    ("2-cells-per-d", 20, 3, 0.03, 0.02, 10800),    # 6,332 s beside a 2-rank run
 ]
 
 
@@ -187,7 +188,7 @@ def test_fluidized_bed_with_smoothing(tmp_path, row):
     fluidization) and the bed's eps stays what it is without smoothing; no bead lost."""
     from cfddem.fluidbed import evaluate
 
-    name, nx, bandwidth, tol_dp, tol_eps = row
+    name, nx, bandwidth, tol_dp, tol_eps, limit = row
     t_end, t_from = 0.4, 0.15
     case = copy_case("verification/fluidizedBed", tmp_path)
     set_top(case, "system/blockMeshDict", {"nx": nx, "nz": 6 * nx})
@@ -195,7 +196,7 @@ def test_fluidized_bed_with_smoothing(tmp_path, row):
     set_entry(case, CP, "smoothing", smoothing(bandwidth))
     set_entry(case, "system/controlDict", "endTime", t_end)
     set_entry(case, "system/controlDict", "writeInterval", t_end)
-    run(["./Allrun"], cwd=case, timeout=600)
+    run(["./Allrun"], cwd=case, timeout=limit)
 
     log = (case / "log.vansDemFoam").read_text()
     assert "Coupling: smoothing diffusion" in log
