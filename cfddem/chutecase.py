@@ -33,7 +33,6 @@ from __future__ import annotations
 import argparse
 import json
 import math
-import re
 import shutil
 import subprocess
 import sys
@@ -51,6 +50,7 @@ from cfddem.caselayer import (
     set_entry,
     to_text,
 )
+from cfddem.dump import step_dumps
 from cfddem.meshes.chute import Chute
 
 PROJECT = Path(__file__).resolve().parents[1]
@@ -329,9 +329,8 @@ def prune_to_checkpoint(case: Path) -> float:
 
 
 def last_dump_time(case: Path, dt: float) -> float:
-    steps = [int(m.group(1)) for f in (case / "dem/out").glob("dump.*.liggghts")
-             if (m := re.match(r"dump\.(\d+)\.liggghts$", f.name))]
-    return max(steps, default=0) * dt
+    found = step_dumps(case / "dem/out")
+    return (found[-1][0] if found else 0) * dt
 
 
 def main(argv: Sequence[str] | None = None) -> int:

@@ -20,7 +20,6 @@ from __future__ import annotations
 import argparse
 import json
 import math
-import re
 import sys
 from collections.abc import Sequence
 from pathlib import Path
@@ -29,11 +28,11 @@ import numpy as np
 
 from .caselayer import get
 from .chuteresults import END, ENTRANCE, window_mean
+from .dump import step_dumps
 from .profiles import ProfileConfig, compute_profiles
 
 COUPLING = "constant/couplingProperties"
 GEOMETRY = "dem/mesh/geometry.json"
-DUMP = re.compile(r"^dump\.(\d+)\.liggghts$")
 COLUMNS = ("t_start_s", "t_end_s", "frames", "beads", "Fr_entrance", "Fr_end",
            "depth_entrance_mm", "depth_end_mm", "dFr_entrance", "dFr_end")
 
@@ -55,14 +54,10 @@ def case_settings(case: Path) -> dict:
 
 def dumps(case: Path, dt: float) -> list[tuple[float, Path]]:
     """(time, path) of the case's dumps, in time order."""
-    found = []
-    for f in (case / "dem/out").glob("dump.*.liggghts"):
-        m = DUMP.match(f.name)
-        if m:
-            found.append((int(m.group(1)) * dt, f))
+    found = [(n * dt, f) for n, f in step_dumps(case / "dem/out")]
     if not found:
         raise FileNotFoundError(f"{case / 'dem/out'}: no dump.<step>.liggghts")
-    return sorted(found)
+    return found
 
 
 def windows(case: Path, width: float = 0.5, t_from: float | None = None,
@@ -75,15 +70,11 @@ def windows(case: Path, width: float = 0.5, t_from: float | None = None,
     frames = dumps(case, s["dt"])
     t0 = frames[0][0] if t_from is None else t_from
     t1 = frames[-1][0] if t_to is None else min(t_to, frames[-1][0])
-    eps = 1e-9 * max(width, 1.0)
+    eps = 1e-6 * width                 # round-off in step * dt against the window's ends
     rows: list[dict] = []
-    k = 0
-    while True:
+    for k in range(int(math.floor((t1 - t0) / width + 1e-6))):
         a = t0 + k * width
         b = a + width
-        if b > t1 + eps + width * 1e-6:
-            break
-        k += 1
         paths = [str(p) for t, p in frames if a - eps <= t <= b + eps]
         if len(paths) < 2:
             continue

@@ -117,6 +117,17 @@ class Frame:
         return self if keep.all() else self.subset(keep)
 
 
+#: a case's DEM dumps, one file per written step (the chute and bridging inputs' dump command)
+STEP_DUMP = re.compile(r"^dump\.(\d+)\.liggghts$")
+
+
+def step_dumps(folder: PathLike) -> list[tuple[int, Path]]:
+    """(step, path) of the ``dump.<step>.liggghts`` files in ``folder``, in step order."""
+    found = [(int(m.group(1)), f) for f in Path(folder).glob("dump.*.liggghts")
+             if (m := STEP_DUMP.match(f.name))]
+    return sorted(found)
+
+
 def expand_paths(paths: PathLike | Sequence[PathLike]) -> list[str]:
     """Expand globs; multi-file dumps are ordered by the number in their name (natural sort)."""
     if isinstance(paths, (str, Path)):

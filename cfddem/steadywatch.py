@@ -23,7 +23,6 @@ from __future__ import annotations
 import argparse
 import json
 import os
-import re
 import sys
 import time
 from collections.abc import Sequence
@@ -31,10 +30,8 @@ from pathlib import Path
 
 import numpy as np
 
-from .dump import iter_frames
+from .dump import STEP_DUMP, iter_frames, step_dumps
 from .steady import detect_many, slab_flux
-
-_STEP = re.compile(r"dump\.(\d+)\.liggghts$")
 
 
 class SeriesReader:
@@ -48,13 +45,9 @@ class SeriesReader:
         self.rows: list[list[float]] = []
 
     def new_dumps(self) -> list[Path]:
-        steps = []
-        for f in self.out.glob("dump.*.liggghts"):
-            m = _STEP.match(f.name)
-            if m and int(m.group(1)) not in self.seen:
-                steps.append((int(m.group(1)), f))
+        steps = [(n, f) for n, f in step_dumps(self.out) if n not in self.seen]
         # the newest dump may still be being written: leave it for the next look
-        return [f for _, f in sorted(steps)[:-1]]
+        return [f for _, f in steps[:-1]]
 
     def update(self) -> int:
         files = self.new_dumps()
@@ -72,7 +65,7 @@ class SeriesReader:
                     seg = np.searchsorted(self.planes, pos[:, self.axis], side="right") - 1
                     held = np.bincount(seg[seg >= 0], minlength=n)[:n].astype(float)
                 self.rows.append([fr.time, float(len(fr)), *q, *held])
-            self.seen.add(int(_STEP.match(f.name).group(1)))  # type: ignore[union-attr]
+            self.seen.add(int(STEP_DUMP.match(f.name).group(1)))  # type: ignore[union-attr]
         self.rows.sort()
         return len(files)
 
