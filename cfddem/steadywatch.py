@@ -14,6 +14,8 @@ total count moves by a few. When every series is steady from
 the stop time, the series' levels) and creates the stop file that the case's ``abort``
 function object watches (``system/controlDict``: ``action writeNow``): the solver writes the
 time and its DEM checkpoint and ends cleanly, so ``endTime`` is only a cap.
+After each look that found new dumps it prints one line (the case's ``log.steady``): the
+series not yet steady, or the steady start and the time the averaging reaches.
 
 It also ends when the solver process ``--pid`` ends. Exit status 0 (stopped the run or the run
 ended), 1 on bad input.
@@ -92,6 +94,20 @@ def steady_stop_time(t: np.ndarray, series: dict[str, np.ndarray], tau: float,
     return t_s, res
 
 
+def progress(t: np.ndarray, res: list, tau: float) -> str:
+    """One line on where the watch stands after a look: the series not yet steady, or the
+    steady start and the time the averaging reaches."""
+    head = f"t = {t[-1]:.4g} s ({t.size} dumps): "
+    if not res:
+        return head + "too few dumps to judge yet"
+    moving = [r.name for r in res if not r.steady]
+    if moving:
+        shown = ", ".join(moving[:4]) + (f" and {len(moving) - 4} more" if len(moving) > 4 else "")
+        return head + f"not steady yet ({shown})"
+    t_s = max(r.t_steady for r in res)
+    return head + f"steady from {t_s:.4g} s, averaging until {t_s + tau:.4g} s"
+
+
 def alive(pid: int | None) -> bool:
     if pid is None:
         return True
@@ -150,6 +166,7 @@ def main(argv: Sequence[str] | None = None) -> int:
                 print(f"steadywatch: steady from t = {t_s:.3g} s, averaged to {t[-1]:.3g} s: "
                       f"asked the solver to write and stop", flush=True)
                 return 0
+            print(f"steadywatch: {progress(t, res, a.tau)}", flush=True)
         if a.once or not alive(a.pid):
             return 0
         time.sleep(a.poll)

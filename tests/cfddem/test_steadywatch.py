@@ -3,6 +3,7 @@ the chute is still filling, and only the flowing beads (type 1) count."""
 from __future__ import annotations
 
 import json
+import re
 
 import numpy as np
 import pytest
@@ -57,17 +58,22 @@ def _watch(case, tau: float) -> int:
                              "--tau", str(tau), "--once"])
 
 
-def test_no_stop_while_filling(tmp_path):
+def test_no_stop_while_filling(tmp_path, capsys):
+    """No stop while the chute fills; the look says which series still move (log.steady)."""
     case = _case(tmp_path, 60, t_fill=1.0)          # 0.6 s of a 1 s fill
     assert _watch(case, 0.2) == 0
     assert not (case / "stop").exists() and not (case / "dem/steady.json").exists()
+    line = capsys.readouterr().out
+    assert line.startswith("steadywatch: t = 0.59 s (60 dumps): not steady yet (count, flux"), line
 
 
 @pytest.mark.parametrize("tau, stops", [(0.3, True), (0.9, False)])
-def test_stop_after_steady_start_plus_tau(tmp_path, tau, stops):
+def test_stop_after_steady_start_plus_tau(tmp_path, capsys, tau, stops):
     case = _case(tmp_path, 100, t_fill=0.3)         # filled at 0.3 s, dumps to 0.99 s
     assert _watch(case, tau) == 0
     assert (case / "stop").exists() == stops
+    if not stops:       # steady from about 0.3 s, not yet averaged over tau
+        assert re.search(r"steady from 0\.\d+ s, averaging until 1\.\d+ s", capsys.readouterr().out)
     if stops:
         info = json.loads((case / "dem/steady.json").read_text())
         assert 0.25 <= info["t_steady"] <= 0.5
