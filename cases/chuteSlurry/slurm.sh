@@ -5,8 +5,10 @@
 # The run goes to its own folder, DIR or $CFDDEM_RUNS/chuteSlurry-<preset> (etc/site.sh; on a
 # cluster, scratch space): a copy of this case, with the job's log log.slurm-<job id>.
 # The environment (modules, OpenFOAM, LIGGGHTS, MPI) is etc/site.sh's; the ranks start with
-# srun. --ntasks = numberOfSubdomains of the preset (here: 8; small: 2): one MPI job holds
-# OpenFOAM and LIGGGHTS on the same ranks, both cut along the stream at the same planes.
+# srun on the job's --ntasks (here 8, the preset's numberOfSubdomains; small: 2). Another
+# count works too (./Allrun <preset> parallel N: the preset's cuts across the width kept
+# where the count divides by them). One MPI job holds OpenFOAM and LIGGGHTS on the same
+# ranks, both cut at the same planes.
 # Ten minutes before the time limit SLURM signals the job (--signal): the solver writes a
 # checkpoint (time folder + dem/restart/<time>.complete) and stops, and the job resubmits
 # itself to continue from it (at most CFDDEM_MAX_RESUBMITS times). Submitting the same

@@ -65,12 +65,17 @@ def _log(run: Path, job: int) -> str:
     return path.read_text(errors="replace")
 
 
-def _chute_job(cluster, name: str, tmp: Path) -> tuple[int, Path, Path, float]:
-    """The case's own slurm.sh, submitted from an empty folder: job id, run folder, the
-    folder sbatch ran in, wall seconds."""
+def _chute_job(cluster, name: str, tmp: Path, subdomains: int | None = None
+               ) -> tuple[int, Path, Path, float]:
+    """The case's own slurm.sh on 2 tasks, submitted from an empty folder (the tiny preset
+    decomposed into ``subdomains`` where given): job id, run folder, the folder sbatch ran in,
+    wall seconds."""
     elsewhere = tmp / "elsewhere"
     elsewhere.mkdir()
     preset = _preset(name, tmp / "tiny", TINY_END, TINY_END / 2)
+    if subdomains:
+        preset.write_text(preset.read_text() + '"system/decomposeParDict" { numberOfSubdomains '
+                          f'{subdomains}; coeffs {{ n (1 1 {subdomains}); }} }}\n')
     run = tmp / "run"
     t0 = time.monotonic()
     job = cluster.sbatch(["--ntasks=2", "--time=15", str(PROJECT / "cases" / name / "slurm.sh"),
@@ -108,23 +113,27 @@ def test_chute_dry_job(dry_job):
     _check_chute_run("chuteDry", job, run, elsewhere)
 
 
-def test_chute_slurry_job(cluster, tmp_path):
-    job, run, elsewhere, _ = _chute_job(cluster, "chuteSlurry", tmp_path)
+def test_chute_slurry_job_on_fewer_tasks_than_the_preset(cluster, tmp_path):
+    """A preset of 4 subdomains submitted with --ntasks=2 runs on the job's 2 tasks (it was
+    refused, when ./Allrun could run a preset only on its own count)."""
+    job, run, elsewhere, _ = _chute_job(cluster, "chuteSlurry", tmp_path, subdomains=4)
     _check_chute_run("chuteSlurry", job, run, elsewhere)
+    assert "2 rank(s) (the preset's decomposition: 4)" in _log(run, job)
+    assert sorted(p.name for p in run.glob("processor*")) == ["processor0", "processor1"]
 
 
-def test_wrong_task_count_is_named(cluster, tmp_path):
-    """--ntasks that is not the preset's decomposition: the job fails at once, naming the
-    preset file and the count to ask for (from any folder). Its 2-minute limit is shorter than
-    the script's 10-minute --signal lead, so SLURM sends USR1 at the start: the script must
-    survive it (the job once died of it, WTERMSIG 10, with an empty output file)."""
+def test_an_unknown_preset_is_named(cluster, tmp_path):
+    """A preset that is neither in the case's presets/ nor a file: the job fails at once,
+    naming both places (from any folder). Its 2-minute limit is shorter than the script's
+    10-minute --signal lead, so SLURM sends USR1 at the start: the script must survive it (the
+    job once died of it, WTERMSIG 10, with an empty output file)."""
     job = cluster.sbatch(["--ntasks=1", "--time=2", str(PROJECT / "cases/chuteDry/slurm.sh"),
-                          "small", "--run-dir", str(tmp_path / "run")], tmp_path, project_env())
+                          "smal", "--run-dir", str(tmp_path / "run")], tmp_path, project_env())
     rec = cluster.wait(job, timeout=120)
     out = (tmp_path / f"chuteDry-{job}.out").read_text()
     assert rec["JobState"] == "FAILED" and rec["ExitCode"] == "1:0", (rec, out)
-    assert re.search(r"the job has 1 tasks, but \S+/cases/chuteDry/presets/small decomposes "
-                     r"into 2 subdomains: sbatch --ntasks=2", out), out
+    assert re.search(r"no preset 'smal' \(neither \S+/cases/chuteDry/presets/smal nor a file\)",
+                     out), out
     assert not (tmp_path / "run").exists()
 
 
