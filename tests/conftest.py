@@ -6,7 +6,8 @@ except what SLOW names. ``slow``: the tests of those folders that take seconds e
 model's runs, the longest post-processing runs, every installed script started once); the full
 suite runs them. ``long`` (``./Alltest --long``, or ``-m long`` for those alone): the scene runs
 of a minute or more each that keep the full suite over its 30 minutes on 2 cores (the chute in
-water, the coupled clogging rows, the bench's own end-to-end runs); not run without --long.
+water, the coupled clogging rows, the bench's own end-to-end runs), and the rows of a table
+whose ground a cheaper row of it covers; not run without --long.
 """
 from __future__ import annotations
 
@@ -51,6 +52,17 @@ LONG = (
     "bench/test_soak.py::test_a_stopped_rank_is_caught_with_its_stacks",
     "coupling/test_smoothing.py::test_fluidized_bed_with_smoothing[1-cell-per-d]",
     "coupling/test_smoothing.py::test_fluidized_bed_with_smoothing[2-cells-per-d]",
+    # rows whose ground the full suite keeps covered by a cheaper row (CI 1,843 s at stop 25):
+    # the smoothed settling sphere at 0.5 and 1 cells/d (2 ranks too), the bed smoothed at 1
+    # and 2 cells/d above and unsmoothed in verification/, the force balance at phi 0.1 and
+    # 0.4 of both regimes (0.3 with the fixed drive), the 3-D preset dry and 2-D coupled
+    "coupling/test_smoothing.py::test_settling_sphere_with_smoothing[2-bigParticle]",
+    "coupling/test_smoothing.py::test_fluidized_bed_with_smoothing[0.5-cells-per-d]",
+    "cases/verification/test_homogeneousSettling.py::test_slip_is_the_drag_law_force_balance[phi0.2-stokes]",
+    "cases/verification/test_homogeneousSettling.py::test_slip_is_the_drag_law_force_balance[phi0.3-stokes]",
+    "cases/verification/test_homogeneousSettling.py::test_slip_is_the_drag_law_force_balance[phi0.2-inertial]",
+    "cases/verification/test_homogeneousSettling.py::test_slip_is_the_drag_law_force_balance[phi0.3-inertial]",
+    "cases/bridging/test_bridging.py::test_3d_runs[coupled]",
 )
 
 
