@@ -50,7 +50,6 @@ from cfddem.caselayer import (
     set_entry,
     to_text,
 )
-from cfddem.dump import step_dumps
 from cfddem.meshes.chute import Chute
 
 PROJECT = Path(__file__).resolve().parents[1]
@@ -328,11 +327,6 @@ def prune_to_checkpoint(case: Path) -> float:
     return keep
 
 
-def last_dump_time(case: Path, dt: float) -> float:
-    found = step_dumps(case / "dem/out")
-    return (found[-1][0] if found else 0) * dt
-
-
 def main(argv: Sequence[str] | None = None) -> int:
     ap = argparse.ArgumentParser(prog="python -m cfddem.chutecase", description=__doc__,
                                  formatter_class=argparse.RawDescriptionHelpFormatter)
@@ -352,9 +346,6 @@ def main(argv: Sequence[str] | None = None) -> int:
     co.add_argument("--case", default=".")
     co.add_argument("--preset", default="small")
     co.add_argument("--ranks", type=int, default=None)
-    ld = sub.add_parser("lastdump", help="print the time of the last DEM dump")
-    ld.add_argument("--case", default=".")
-    ld.add_argument("--dt", type=float, required=True)
     args = ap.parse_args(argv)
     if args.cmd == "setup" and shutil.which("gmshToFoam") is None:
         print("OpenFOAM is not on PATH: source etc/bashrc", file=sys.stderr)
@@ -368,8 +359,6 @@ def main(argv: Sequence[str] | None = None) -> int:
             print(f"{prune_to_checkpoint(Path(args.case)):g}")
         elif args.cmd == "continue":
             continue_run(Path(args.case), args.preset, args.ranks)
-        elif args.cmd == "lastdump":
-            print(f"{last_dump_time(Path(args.case), args.dt):g}")
         else:
             print_numbers(numbers(Path(args.case)))
     except (FileNotFoundError, KeyError, ValueError, RuntimeError) as e:

@@ -72,6 +72,7 @@ class ProfileConfig:
     g: float = G
     angle: float = 0.0                       # chute inclination phi [deg] (for Fr_gcos)
     t_start: float | None = None             # skip detection when given
+    unsteady_from: float | None = None       # no steady state: average from this fraction of the run
     tau: float | None = None                 # averaging window (default: all steady frames)
     steady_tol: float = 0.05
     steady_window: int = 5
@@ -247,12 +248,18 @@ def compute_profiles(paths: str | Sequence[str], cfg: ProfileConfig) -> ProfileR
                                        window=cfg.steady_window)
         if t_steady is None:
             bad = ", ".join(r.name for r in steady if not r.steady)
-            raise SteadyStateError(f"no steady state detected ({bad} still changing at the end "
-                                   f"of the run, t = {t[-1]:.4g} s); run longer or give "
-                                   "--t-start", {"t": t, **series}, steady)
+            if cfg.unsteady_from is None:
+                raise SteadyStateError(f"no steady state detected ({bad} still changing at the "
+                                       f"end of the run, t = {t[-1]:.4g} s); run longer or give "
+                                       "--t-start", {"t": t, **series}, steady)
+            unsteady_start = cfg.unsteady_from * float(t[-1])
+            print(f"[profiles] no steady state detected ({bad} still changing at the end of the "
+                  f"run, t = {t[-1]:.4g} s): averaged from {unsteady_start:.4g} s "
+                  f"({cfg.unsteady_from:g} of the run), a transient", file=sys.stderr)
     t_end = float(t[-1])
-    t0 = t_steady if cfg.tau is None else max(t_steady, t_end - cfg.tau)
-    if cfg.tau is not None and t_end - cfg.tau < t_steady:
+    start = t_steady if t_steady is not None else unsteady_start
+    t0 = start if cfg.tau is None else max(start, t_end - cfg.tau)
+    if cfg.tau is not None and t_end - cfg.tau < start:
         print(f"[profiles] warning: window tau={cfg.tau} s reaches before the steady state; "
               f"averaging over [{t0:.4g}, {t_end:.4g}] s only", file=sys.stderr)
     window = (float(t0), t_end)
@@ -426,6 +433,10 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--angle", type=float, default=0.0, help="chute inclination [deg], for "
                    "Fr_gcos = u/sqrt(g cos(angle) h)")
     p.add_argument("--t-start", type=float, help="start of averaging [s] (skips detection)")
+    p.add_argument("--unsteady-from", type=float, metavar="FRACTION",
+                   help="where no steady state is detected, average from this fraction of the "
+                   "run's time (0.5: its second half) instead of stopping with an error; one "
+                   "reading of the dumps for the series, one for the averages, as when steady")
     p.add_argument("--tau", type=float, help="averaging window [s] ending at the last frame "
                    "(default: from the steady state to the end)")
     p.add_argument("--steady-tol", type=float, default=0.05,
@@ -459,10 +470,15 @@ def main(argv: Sequence[str] | None = None) -> int:
         dt=a.dt, dp=a.dp, axes=Axes.from_names(*a.axes),
         bounds=None if a.bounds is None else tuple(zip(a.bounds[::2], a.bounds[1::2])),
         bin_factor=a.bin_factor, depth_spacing=a.depth_spacing, bed=a.bed, g=a.g, angle=a.angle,
-        t_start=a.t_start, tau=a.tau, steady_tol=a.steady_tol, flux_planes=tuple(a.flux_planes),
+        t_start=a.t_start, unsteady_from=a.unsteady_from, tau=a.tau, steady_tol=a.steady_tol,
+        flux_planes=tuple(a.flux_planes),
         density=a.density, types=a.types, fields=tuple(a.fields), depth_method=a.depth_method,
         depth_from=a.depth_from, occupancy=a.occupancy, cg_widths=tuple(a.cg_width),
         ref_origin=a.ref_origin, ref_length=a.ref_length, progress=not a.quiet)
+    if a.unsteady_from is not None and not 0 <= a.unsteady_from < 1:
+        print(f"profiles: error: --unsteady-from {a.unsteady_from:g}: a fraction of the run, "
+              "from 0 up to 1", file=sys.stderr)
+        return 2
     t0 = time.time()
     try:
         res = compute_profiles(a.dumps, cfg)
@@ -480,7 +496,8 @@ def main(argv: Sequence[str] | None = None) -> int:
         print(f"profiles: error: {exc}", file=sys.stderr)
         return 2
     files = write_outputs(res, a.out, a.title)
-    print(f"steady from t = {res.t_steady:.4g} s; averaged {res.fields.nframes} frames over "
+    head = ("no steady state" if res.t_steady is None else f"steady from t = {res.t_steady:.4g} s")
+    print(f"{head}; averaged {res.fields.nframes} frames over "
           f"[{res.window[0]:.4g}, {res.window[1]:.4g}] s in {time.time() - t0:.1f} s")
     for f in files:
         print(f)

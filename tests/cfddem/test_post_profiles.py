@@ -98,6 +98,20 @@ def test_fixed_start_single_pass_and_errors(chute_dump, tmp_path, capsys):
     write_dump(short, list(chute_frames())[:15])
     assert P.main([str(short), "--dt", str(DT), "--out", str(tmp_path / "o"), "--quiet"]) == 2
     assert "no steady state detected" in capsys.readouterr().err
+    # ... or, asked for, the second half averaged in the same passes, said, and no steady time
+    out = tmp_path / "half"
+    assert P.main([str(short), "--dt", str(DT), "--out", str(out), "--quiet",
+                   "--unsteady-from", "0.5"]) == 0
+    cap = capsys.readouterr()
+    assert "no steady state detected" in cap.err and "averaged from" in cap.err
+    assert cap.out.startswith("no steady state; averaged")
+    summary = json.loads((out / "summary.json").read_text())
+    t_last = list(chute_frames())[14].timestep * DT
+    assert summary["t_steady"] is None
+    assert summary["window"] == pytest.approx([0.5 * t_last, t_last])
+    assert P.main([str(short), "--dt", str(DT), "--out", str(out), "--quiet",
+                   "--unsteady-from", "1"]) == 2
+    assert "--unsteady-from 1: a fraction of the run" in capsys.readouterr().err
 
 
 CHUTE_IN = (Path(__file__).parent / "pp_chute.in")
