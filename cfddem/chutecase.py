@@ -243,6 +243,16 @@ def set_ranks(case: Path, ranks: int) -> list[int]:
     return n
 
 
+def subdomains(case: Path, preset_name: str) -> int:
+    """The ranks a preset asks for: its decomposeParDict's numberOfSubdomains, else the case's."""
+    block = read_preset(preset_path(case, preset_name)).get(DECOMPOSE, {})
+    n = block.get("numberOfSubdomains", read(case / DECOMPOSE).get("numberOfSubdomains"))
+    if not isinstance(n, int) or n < 1:
+        raise ValueError(f"no numberOfSubdomains of at least 1 in {preset_name} nor in "
+                         f"{case / DECOMPOSE} (got {n!r})")
+    return n
+
+
 def check_run_length(case: Path) -> None:
     """A fresh run must reach its first coupling step: an endTime below deltaT (one coupling
     interval, 0.01 s in mode dry) ran no step and ended without writing anything."""
@@ -346,6 +356,10 @@ def main(argv: Sequence[str] | None = None) -> int:
     co.add_argument("--case", default=".")
     co.add_argument("--preset", default="small")
     co.add_argument("--ranks", type=int, default=None)
+    sd = sub.add_parser("subdomains", help="print the ranks the preset asks for (its "
+                        "numberOfSubdomains, else the case's)")
+    sd.add_argument("--case", default=".")
+    sd.add_argument("--preset", default="small")
     args = ap.parse_args(argv)
     if args.cmd == "setup" and shutil.which("gmshToFoam") is None:
         print("OpenFOAM is not on PATH: source etc/bashrc", file=sys.stderr)
@@ -359,6 +373,8 @@ def main(argv: Sequence[str] | None = None) -> int:
             print(f"{prune_to_checkpoint(Path(args.case)):g}")
         elif args.cmd == "continue":
             continue_run(Path(args.case), args.preset, args.ranks)
+        elif args.cmd == "subdomains":
+            print(subdomains(Path(args.case), args.preset))
         else:
             print_numbers(numbers(Path(args.case)))
     except (FileNotFoundError, KeyError, ValueError, RuntimeError) as e:

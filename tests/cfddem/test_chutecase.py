@@ -155,3 +155,21 @@ def test_an_end_time_below_one_coupling_interval_is_refused(case):
         chutecase.check_run_length(case)
     caselayer.set_entry(case / "system/controlDict", "endTime", 0.01)
     chutecase.check_run_length(case)
+
+
+def test_subdomains_are_the_presets_else_the_cases(case):
+    """What a SLURM job runs on outside a job (slurm.sh): a one-line decomposeParDict block of
+    the preset counts (an awk on lines missed it), a preset without one takes the case's."""
+    shutil.copytree(CASES / "chuteDry/system", case / "system")
+    (case / "presets").mkdir()
+    (case / "presets/four").write_text(
+        'FoamFile { version 2.0; format ascii; class dictionary; object four; }\n'
+        '"system/decomposeParDict" { numberOfSubdomains 4; coeffs { n (1 1 4); } }\n')
+    (case / "presets/none").write_text(
+        'FoamFile { version 2.0; format ascii; class dictionary; object none; }\n'
+        '"system/controlDict" { endTime 1; }\n')
+    assert chutecase.subdomains(case, "four") == 4
+    assert chutecase.subdomains(case, "none") == caselayer.read(
+        CASES / "chuteDry/system/decomposeParDict")["numberOfSubdomains"]
+    with pytest.raises(FileNotFoundError, match="preset 'fuor' not found"):
+        chutecase.subdomains(case, "fuor")
