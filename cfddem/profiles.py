@@ -188,6 +188,9 @@ def plain_meta(meta: dict[str, object]) -> dict[str, str]:
 
 def compute_profiles(paths: str | Sequence[str], cfg: ProfileConfig) -> ProfileResult:
     """Run the two passes (see the module docstring) and return profiles and diagnostics."""
+    if cfg.unsteady_from is not None and not 0 <= cfg.unsteady_from < 1:
+        raise ValueError(f"--unsteady-from {cfg.unsteady_from:g}: a fraction of the run, "
+                         "from 0 up to 1")
     ax = cfg.axes
     frames = _flowing(iter_frames(paths, cfg.dt), cfg.types)
     head: list[Frame] = []            # frames up to the first non-empty one (for d_p)
@@ -475,10 +478,6 @@ def main(argv: Sequence[str] | None = None) -> int:
         density=a.density, types=a.types, fields=tuple(a.fields), depth_method=a.depth_method,
         depth_from=a.depth_from, occupancy=a.occupancy, cg_widths=tuple(a.cg_width),
         ref_origin=a.ref_origin, ref_length=a.ref_length, progress=not a.quiet)
-    if a.unsteady_from is not None and not 0 <= a.unsteady_from < 1:
-        print(f"profiles: error: --unsteady-from {a.unsteady_from:g}: a fraction of the run, "
-              "from 0 up to 1", file=sys.stderr)
-        return 2
     t0 = time.time()
     try:
         res = compute_profiles(a.dumps, cfg)
